@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real data for tests lives beside the project, read-only (../shared/data).
+set(SGRAPHS_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH "Shared test data")
+
+# sgraphs_add_test(NAME SOURCES a.cpp b.cpp LIBS x y [LABELS l])
+function(sgraphs_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SGRAPHS_SHARED_DATA="${SGRAPHS_SHARED_DATA}"
+    SGRAPHS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SGRAPHS_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  sgraphs_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+file(GLOB SGRAPHS_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${SGRAPHS_TEST_DIRS})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

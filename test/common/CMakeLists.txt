@@ -1,0 +1,2 @@
+file(GLOB SGRAPHS_COMMON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+sgraphs_add_test(common_tests SOURCES ${SGRAPHS_COMMON_TESTS} LIBS sgraphs_common LABELS unit)
