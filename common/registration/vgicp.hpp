@@ -1,0 +1,85 @@
+// VGICP: voxelized generalized ICP (Koide et al., "Voxelized GICP for Fast and Accurate 3D
+// Point Cloud Registration", ICRA 2021), Levenberg-Marquardt on SE(3).
+//
+// Cost (paper eq. 7, one Gaussian per voxel):
+//   E(T) = sum_i sum_{v in N(T p_i)} d_iv^T (C_v + R C_i R^T)^-1 d_iv,   d_iv = mu_v - T p_i
+// where N(x) is the voxel holding x (and optionally its face or full neighbourhood), mu_v and
+// C_v the voxel's mean point and mean covariance, p_i and C_i a source point and covariance.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "common/geometry.hpp"
+#include "common/point_cloud.hpp"
+#include "common/registration/gaussian_voxel_map.hpp"
+
+namespace sgraphs {
+
+// Which target voxels a source point is compared with.
+enum class VoxelSearch {
+  kDirect1,   // its own voxel only (fastest; the VGICP default)
+  kDirect7,   // plus the 6 face neighbours
+  kDirect27,  // the full 3x3x3 block (widest basin, slowest)
+};
+
+struct RegistrationSettings {
+  // Preprocessing, used by align() only (alignVGICP takes prepared inputs).
+  double downsampling_resolution_m = 0.25;  // voxel for centroid downsampling; <= 0: none
+  int num_neighbors = 20;                   // k for per-point covariances
+  // Target Gaussians.
+  double voxel_resolution_m = 1.0;  // target voxel size (m): ~1 m outdoors, 0.2-0.5 m indoors
+  VoxelSearch voxel_search = VoxelSearch::kDirect1;
+  // Optimiser.
+  int max_iterations = 64;         // outer LM iterations (linearisations)
+  int max_inner_iterations = 10;   // damping increases tried per outer iteration
+  double lambda = 1e-4;            // initial LM damping (added to the Hessian's diagonal)
+  double rotation_eps_rad = 2e-3;  // converged when the update's rotation is below this ...
+  double translation_eps_m = 5e-4;  // ... and its translation below this
+  // Correspondences farther than this (|mu_v - T p_i|, m) are dropped. The voxel lookup
+  // already bounds them by about the voxel diagonal; this tightens it if wanted.
+  double max_correspondence_distance_m = std::numeric_limits<double>::infinity();
+  int num_threads = 1;  // OpenMP threads for the cost reduction and covariances
+};
+
+struct RegistrationResult {
+  Isometry3 T_target_source = Isometry3::Identity();
+  bool converged = false;  // the last update was below both epsilons
+  int iterations = 0;      // outer LM iterations run
+  // Source points with at least one voxel correspondence at the final pose.
+  std::size_t num_inliers = 0;
+  // Gauss-Newton Hessian J^T W J and gradient J^T W e at the final pose, in the tangent of
+  // T_target_source (right perturbation, (rho, phi) order as expSE3): the information of the
+  // estimate, e.g. for a factor or the broker's covariance (H^-1).
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  Vector6 b = Vector6::Zero();
+  double error = 0.0;  // E(T) at the final pose (sum of Mahalanobis terms)
+  // Mean Mahalanobis term per correspondence at the final pose: E(T) / #correspondences.
+  // Dimensionless (covariances are regularised to a fixed shape); small for a good match
+  // (about 1-3 on the real LiDAR pair, large for a wrong one). The broker's d_t.
+  double fitness = std::numeric_limits<double>::infinity();
+  double inlier_ratio = 0.0;  // num_inliers / number of source points
+};
+
+// Registers source (points and their covariances, frame "source") onto the target Gaussians,
+// from T_target_source_guess. Never throws: empty or mismatched inputs give a result with
+// converged = false and num_inliers = 0.
+RegistrationResult alignVGICP(const GaussianVoxelMap& target, const PointCloud& source,
+                              const std::vector<Matrix3>& source_covariances,
+                              const Isometry3& T_target_source_guess,
+                              const RegistrationSettings& settings);
+
+// A cloud ready for registration: downsampled points and their covariances.
+struct PreparedCloud {
+  PointCloud points;
+  std::vector<Matrix3> covariances;
+};
+PreparedCloud prepareCloud(const PointCloud& points, const RegistrationSettings& settings);
+
+// Convenience: downsampling, covariances and the target voxel map, then alignVGICP.
+RegistrationResult align(const PointCloud& target_points, const PointCloud& source_points,
+                         const Isometry3& T_target_source_guess,
+                         const RegistrationSettings& settings);
+
+}  // namespace sgraphs

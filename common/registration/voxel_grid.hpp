@@ -1,0 +1,35 @@
+// Voxel keys and centroid voxel downsampling.
+//
+// A voxel key is floor(p / resolution) per axis, packed into 64 bits (21 bits per axis, so
+// |index| < 2^20: ±10 km at 1 cm voxels). Points outside that range are skipped.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "common/geometry.hpp"
+#include "common/point_cloud.hpp"
+
+namespace sgraphs {
+
+using VoxelKey = std::uint64_t;
+
+constexpr int kVoxelIndexBits = 21;
+constexpr std::int64_t kVoxelIndexLimit = std::int64_t{1} << (kVoxelIndexBits - 1);
+
+// Packs integer voxel coordinates; nullopt if any is out of range.
+std::optional<VoxelKey> packVoxelKey(std::int64_t ix, std::int64_t iy, std::int64_t iz);
+
+// Integer coordinates of the voxel holding p (floor, so negative coordinates are handled).
+Eigen::Vector3i voxelCoordinates(const Vector3& p, double inv_resolution);
+
+inline std::optional<VoxelKey> voxelKeyOf(const Vector3& p, double inv_resolution) {
+  const Eigen::Vector3i c = voxelCoordinates(p, inv_resolution);
+  return packVoxelKey(c.x(), c.y(), c.z());
+}
+
+// One point per occupied voxel: the centroid of the points in it. Output is ordered by voxel
+// key (deterministic). voxel_m <= 0 returns the input unchanged; non-finite points are dropped.
+PointCloud voxelDownsample(const PointCloud& points, double voxel_m);
+
+}  // namespace sgraphs
