@@ -1,1 +1,5 @@
-add_subdirectory(slam)
+# agent/slam: the S-Graph pipeline (pure core). agent/daemon: the sgraphs-agent daemon.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slam/CMakeLists.txt)
+  add_subdirectory(slam)
+endif()
+add_subdirectory(daemon)
