@@ -1,0 +1,31 @@
+# sgraphs_slam: the local S-Graph (front end, Ceres back end, outputs). Depends on common only:
+# no DDS, no broker, no sim. The offline pipeline (which reads a sim::SensorSource) is a
+# separate small target so that the core stays free of the simulator.
+find_package(Ceres 2.1 REQUIRED)
+
+add_library(sgraphs_slam
+  keyframer.cpp
+  plane_extractor.cpp
+  plane_mapper.cpp
+  room_detector.cpp
+  room_mapper.cpp
+  backend.cpp
+  sgraph.cpp
+  outputs.cpp)
+target_include_directories(sgraphs_slam PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sgraphs_slam PUBLIC sgraphs_common Ceres::ceres Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+# voxelDownsample comes from common/registration when that target is built.
+option(SGRAPHS_SLAM_USE_REGISTRATION "sgraphs_slam uses sgraphs_registration's voxel grid" ON)
+if(SGRAPHS_SLAM_USE_REGISTRATION AND TARGET sgraphs_registration)
+  target_link_libraries(sgraphs_slam PRIVATE sgraphs_registration)
+  target_compile_definitions(sgraphs_slam PRIVATE SGRAPHS_HAVE_REGISTRATION=1)
+endif()
+sgraphs_warnings(sgraphs_slam)
+
+# runOffline(SensorSource&, ...) needs the simulator's SensorSource interface.
+if(TARGET sgraphs_sim)
+  add_library(sgraphs_slam_pipeline pipeline.cpp)
+  target_link_libraries(sgraphs_slam_pipeline PUBLIC sgraphs_slam sgraphs_sim)
+  sgraphs_warnings(sgraphs_slam_pipeline)
+endif()

@@ -1,0 +1,239 @@
+#include "agent/slam/backend.hpp"
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "agent/slam/factors/floor_room_factor.hpp"
+#include "agent/slam/factors/odometry_factor.hpp"
+#include "agent/slam/factors/pose_plane_factor.hpp"
+#include "agent/slam/factors/room_four_planes_factor.hpp"
+#include "agent/slam/factors/room_two_planes_factor.hpp"
+
+namespace sgraphs::slam {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+// Parameter blocks: one quaternion [x y z w] + translation per keyframe, 4 per plane, 3 per room.
+struct Blocks {
+  std::vector<Eigen::Vector4d> q;
+  std::vector<Eigen::Vector3d> t;
+  std::vector<Eigen::Vector4d> plane;
+  std::vector<Eigen::Vector3d> room;
+};
+
+OdometryFactor::Matrix6 odometrySqrtInformation(const Isometry3& T_a_b,
+                                                const BackendConfig& c) {
+  const double distance = T_a_b.translation().norm();
+  const double s_t =
+      std::max(c.odom_min_sigma_translation_m, c.odom_sigma_translation_per_m * distance);
+  const double s_yaw = std::max(c.odom_min_sigma_rotation_deg * kDegToRad,
+                                c.odom_sigma_yaw_per_m_deg * kDegToRad * distance);
+  const double s_rp = c.odom_sigma_roll_pitch_deg * kDegToRad;
+  OdometryFactor::Matrix6 S = OdometryFactor::Matrix6::Zero();
+  S.diagonal() << 1.0 / s_t, 1.0 / s_t, 1.0 / s_t, 1.0 / s_rp, 1.0 / s_rp, 1.0 / s_yaw;
+  return S;
+}
+
+}  // namespace
+
+BackendResult optimiseGraph(const BackendGraph& graph, const BackendConfig& config, bool full) {
+  const auto start = std::chrono::steady_clock::now();
+  BackendResult result;
+  result.full = full;
+  result.T_map_keyframe = graph.T_map_keyframe;
+  result.planes_map = graph.planes_map;
+  for (const Room& room : graph.rooms) result.room_centres_map.push_back(room.centre_map);
+  const int num_keyframes = static_cast<int>(graph.T_map_keyframe.size());
+  if (num_keyframes < 2) return result;
+
+  // Scope: free keyframes are the window (or all); planes they observe are free too.
+  const int first_free = full ? 1 : std::max(1, num_keyframes - config.window_keyframes);
+  std::set<int> free_planes;
+  for (const PlaneObservation& o : graph.observations)
+    if (o.keyframe >= first_free) free_planes.insert(o.plane);
+
+  Blocks b;
+  b.q.resize(num_keyframes);
+  b.t.resize(num_keyframes);
+  for (int k = 0; k < num_keyframes; ++k) {
+    const Eigen::Quaterniond q(graph.T_map_keyframe[k].linear());
+    b.q[k] = q.normalized().coeffs();
+    b.t[k] = graph.T_map_keyframe[k].translation();
+  }
+  b.plane.resize(graph.planes_map.size());
+  for (size_t i = 0; i < graph.planes_map.size(); ++i)
+    b.plane[i] << graph.planes_map[i].n.normalized(), graph.planes_map[i].d;
+  b.room.resize(graph.rooms.size());
+  for (size_t i = 0; i < graph.rooms.size(); ++i) b.room[i] = graph.rooms[i].centre_map;
+
+  ceres::Problem::Options problem_options;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  ceres::EigenQuaternionManifold quaternion_manifold;
+  ceres::ProductManifold<ceres::SphereManifold<3>, ceres::EuclideanManifold<1>> plane_manifold;
+
+  std::vector<char> pose_in(num_keyframes, 0), plane_in(graph.planes_map.size(), 0);
+  auto addPose = [&](int k) {
+    if (pose_in[k]) return;
+    pose_in[k] = 1;
+    problem.AddParameterBlock(b.q[k].data(), 4, &quaternion_manifold);
+    problem.AddParameterBlock(b.t[k].data(), 3);
+    if (k < first_free) {  // the gauge (k = 0) and keyframes outside the window
+      problem.SetParameterBlockConstant(b.q[k].data());
+      problem.SetParameterBlockConstant(b.t[k].data());
+    }
+  };
+  auto addPlane = [&](int p) {
+    if (plane_in[p]) return;
+    plane_in[p] = 1;
+    problem.AddParameterBlock(b.plane[p].data(), 4, &plane_manifold);
+    if (!free_planes.count(p) || (p < static_cast<int>(graph.plane_fixed.size()) &&
+                                  graph.plane_fixed[p]))
+      problem.SetParameterBlockConstant(b.plane[p].data());
+  };
+
+  // Keyframe layer: odometry between consecutive keyframes.
+  for (int k = std::max(1, first_free); k < num_keyframes; ++k) {
+    const Isometry3 T_a_b = graph.T_odom_keyframe[k - 1].inverse() * graph.T_odom_keyframe[k];
+    addPose(k - 1);
+    addPose(k);
+    problem.AddResidualBlock(
+        OdometryFactor::Create(Eigen::Quaterniond(T_a_b.linear()), T_a_b.translation(),
+                               odometrySqrtInformation(T_a_b, config)),
+        nullptr, b.q[k - 1].data(), b.t[k - 1].data(), b.q[k].data(), b.t[k].data());
+  }
+
+  // Wall layer: every observation of a free plane (its observers outside the window are fixed).
+  Eigen::Matrix3d plane_sqrt_info = Eigen::Matrix3d::Zero();
+  plane_sqrt_info.diagonal() << 1.0 / (config.plane_sigma_angle_deg * kDegToRad),
+      1.0 / (config.plane_sigma_angle_deg * kDegToRad), 1.0 / config.plane_sigma_distance_m;
+  for (const PlaneObservation& o : graph.observations) {
+    if (!free_planes.count(o.plane)) continue;
+    addPose(o.keyframe);
+    addPlane(o.plane);
+    problem.AddResidualBlock(PosePlaneFactor::Create(o.plane_keyframe, plane_sqrt_info),
+                             new ceres::HuberLoss(config.plane_huber), b.q[o.keyframe].data(),
+                             b.t[o.keyframe].data(), b.plane[o.plane].data());
+  }
+
+  // Room layer, and the floor below the rooms: rooms whose walls are all in the problem.
+  const bool floor_in = graph.floor_plane >= 0 && plane_in[graph.floor_plane];
+  for (size_t i = 0; i < graph.rooms.size(); ++i) {
+    const Room& room = graph.rooms[i];
+    const int walls = room.kind == RoomKind::kFourWall ? 4 : 2;
+    bool complete = true, touches_free = false;
+    for (int w = 0; w < walls; ++w) {
+      complete = complete && room.planes[w] >= 0 && plane_in[room.planes[w]];
+      touches_free = touches_free || free_planes.count(room.planes[w]) > 0;
+    }
+    if (!complete || !touches_free) continue;
+    double* c = b.room[i].data();
+    auto* loss = new ceres::HuberLoss(config.room_huber);
+    if (walls == 4)
+      problem.AddResidualBlock(RoomFourPlanesFactor::Create(config.room_sigma_m), loss, c,
+                               b.plane[room.planes[0]].data(), b.plane[room.planes[1]].data(),
+                               b.plane[room.planes[2]].data(), b.plane[room.planes[3]].data());
+    else
+      problem.AddResidualBlock(RoomTwoPlanesFactor::Create(config.room_sigma_m), loss, c,
+                               b.plane[room.planes[0]].data(), b.plane[room.planes[1]].data());
+    if (floor_in)
+      problem.AddResidualBlock(FloorRoomFactor::Create(config.floor_sigma_m), nullptr,
+                               b.plane[graph.floor_plane].data(), c);
+  }
+
+  ceres::Solver::Options options;
+  options.linear_solver_type =
+      ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE) ||
+              ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE)
+          ? ceres::SPARSE_NORMAL_CHOLESKY
+          : ceres::DENSE_QR;
+  options.max_num_iterations = full ? config.max_iterations_full : config.max_iterations_window;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+
+  result.usable = summary.IsSolutionUsable();
+  result.iterations = static_cast<int>(summary.iterations.size());
+  result.initial_cost = summary.initial_cost;
+  result.final_cost = summary.final_cost;
+  result.free_keyframes = num_keyframes - first_free;
+  result.residual_blocks = problem.NumResidualBlocks();
+  if (result.usable) {
+    for (int k = 0; k < num_keyframes; ++k) {
+      Isometry3 T = Isometry3::Identity();
+      T.linear() = Eigen::Quaterniond(b.q[k]).normalized().toRotationMatrix();
+      T.translation() = b.t[k];
+      result.T_map_keyframe[k] = T;
+    }
+    for (size_t i = 0; i < b.plane.size(); ++i)
+      result.planes_map[i] = Plane{b.plane[i].head<3>().normalized(), b.plane[i](3)};
+    for (size_t i = 0; i < b.room.size(); ++i) result.room_centres_map[i] = b.room[i];
+  }
+  result.solve_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+Backend::Backend(const BackendConfig& config) : config_(config) {
+  worker_ = std::thread([this] { run(); });
+}
+
+Backend::~Backend() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+bool Backend::submit(BackendGraph graph, bool full) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (running_job_ || job_) return false;
+    job_.emplace(std::move(graph), full);
+  }
+  wake_.notify_one();
+  return true;
+}
+
+std::optional<BackendResult> Backend::takeResult() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<BackendResult> out = std::move(result_);
+  result_.reset();
+  return out;
+}
+
+void Backend::waitIdle() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return !running_job_ && !job_; });
+}
+
+bool Backend::busy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return running_job_ || job_.has_value();
+}
+
+void Backend::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return stop_ || job_.has_value(); });
+    if (stop_) return;
+    auto [graph, full] = std::move(*job_);
+    job_.reset();
+    running_job_ = true;
+    lock.unlock();
+    BackendResult result = optimiseGraph(graph, config_, full);  // no lock while solving
+    lock.lock();
+    result_ = std::move(result);
+    running_job_ = false;
+    idle_.notify_all();
+  }
+}
+
+}  // namespace sgraphs::slam

@@ -1,0 +1,59 @@
+#include "agent/slam/room_mapper.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace sgraphs::slam {
+namespace {
+
+int sharedPlanes(const Room& a, const Room& b) {
+  int shared = 0;
+  for (int p : a.planes)
+    if (p >= 0 && std::find(b.planes.begin(), b.planes.end(), p) != b.planes.end()) ++shared;
+  return shared;
+}
+
+}  // namespace
+
+void RoomMapper::update(std::vector<Room> detections) {
+  std::vector<char> claimed(known_.size(), 0);
+  active_.clear();
+  for (Room& room : detections) {
+    int best = -1;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < known_.size(); ++i) {
+      if (claimed[i]) continue;
+      const double distance = (known_[i].centre_map - room.centre_map).head<2>().norm();
+      const int shared = sharedPlanes(known_[i], room);
+      // A two-wall room that became four-wall keeps its id (it shares its two planes).
+      const int needed = std::min(config_.min_shared_planes,
+                                  room.kind == RoomKind::kTwoWall ? 2 : config_.min_shared_planes);
+      if (distance < config_.max_centre_distance_m && shared >= needed &&
+          distance < best_distance) {
+        best = static_cast<int>(i);
+        best_distance = distance;
+      }
+    }
+    if (best < 0) {
+      room.id = static_cast<int>(known_.size());
+      room.revision = 0;
+      known_.push_back(room);
+      claimed.push_back(1);
+    } else {
+      const Room& old = known_[best];
+      room.id = old.id;
+      room.source_agent = old.source_agent;
+      const bool changed = old.planes != room.planes || old.kind != room.kind ||
+                           (old.centre_map - room.centre_map).norm() > 1e-3 ||
+                           old.keyframes != room.keyframes;
+      room.revision = old.revision + (changed ? 1 : 0);
+      known_[best] = room;
+      claimed[best] = 1;
+    }
+    active_.push_back(room);
+  }
+  std::sort(active_.begin(), active_.end(),
+            [](const Room& a, const Room& b) { return a.id < b.id; });
+}
+
+}  // namespace sgraphs::slam

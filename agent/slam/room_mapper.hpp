@@ -1,0 +1,31 @@
+// RoomMapper: gives the rooms detected in the current map stable ids (DESIGN §6): a detection
+// is the same room as a known one if it is on the same floor, its centre is within
+// max_centre_distance_m and they share planes; otherwise it is a new room. Rooms that are no
+// longer detected are kept (inactive) so that a room seen again gets its old id back.
+#pragma once
+
+#include <vector>
+
+#include "agent/slam/graph_types.hpp"
+#include "agent/slam/slam_config.hpp"
+
+namespace sgraphs::slam {
+
+class RoomMapper {
+ public:
+  explicit RoomMapper(const RoomMapperConfig& config) : config_(config) {}
+
+  // Replaces the active set with `detections`, associated with known rooms.
+  void update(std::vector<Room> detections);
+
+  // The active rooms (detected in the latest update), by id.
+  const std::vector<Room>& rooms() const { return active_; }
+  std::vector<Room>& mutableRooms() { return active_; }
+
+ private:
+  RoomMapperConfig config_;
+  std::vector<Room> known_;   // every room ever seen, latest state, index = id
+  std::vector<Room> active_;
+};
+
+}  // namespace sgraphs::slam
