@@ -1,0 +1,216 @@
+#include "agent/daemon/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace sgraphs::agent {
+
+namespace {
+
+// One entry per config key: how to read a YAML node into its field. A setter returns "" on
+// success or what was wrong with the value.
+using Setter = std::function<std::string(const YAML::Node&)>;
+
+template <class T>
+std::string typeName();
+template <> std::string typeName<bool>() { return "a boolean"; }
+template <> std::string typeName<int>() { return "an integer"; }
+template <> std::string typeName<std::uint32_t>() { return "a non-negative integer"; }
+template <> std::string typeName<std::uint64_t>() { return "a non-negative integer"; }
+template <> std::string typeName<double>() { return "a number"; }
+template <> std::string typeName<std::string>() { return "a string"; }
+template <> std::string typeName<std::vector<std::string>>() { return "a list of strings"; }
+
+template <class T>
+Setter bind(T* field) {
+  return [field](const YAML::Node& node) -> std::string {
+    try {
+      if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+        if (node.IsNull()) {
+          field->clear();
+          return "";
+        }
+        if (!node.IsSequence()) return "expected " + typeName<T>();
+        std::vector<std::string> values;
+        for (const auto& item : node) {
+          if (!item.IsScalar()) return "expected " + typeName<T>();
+          values.push_back(item.as<std::string>());
+        }
+        *field = values;
+      } else if constexpr (std::is_same_v<T, std::string>) {
+        if (node.IsNull()) {
+          field->clear();
+          return "";
+        }
+        if (!node.IsScalar()) return "expected " + typeName<T>();
+        *field = node.as<std::string>();
+      } else {
+        if (!node.IsScalar()) return "expected " + typeName<T>();
+        // yaml-cpp converts "-1" to uint64 by wrapping; reject negatives explicitly.
+        if constexpr (std::is_unsigned_v<T>) {
+          if (!node.Scalar().empty() && node.Scalar()[0] == '-') {
+            return "expected " + typeName<T>() + ", got '" + node.Scalar() + "'";
+          }
+        }
+        *field = node.as<T>();
+      }
+    } catch (const YAML::Exception&) {
+      return "expected " + typeName<T>() + ", got '" + (node.IsScalar() ? node.Scalar() : "?") + "'";
+    }
+    return "";
+  };
+}
+
+std::map<std::string, Setter> keyTable(AgentConfig& c) {
+  return {
+      {"agent.name", bind(&c.agent.name)},
+      {"agent.linger_s", bind(&c.agent.linger_s)},
+      {"agent.status_period_s", bind(&c.agent.status_period_s)},
+      {"agent.stats_period_s", bind(&c.agent.stats_period_s)},
+      {"input.type", bind(&c.input.type)},
+      {"input.scenario", bind(&c.input.scenario)},
+      {"input.seed", bind(&c.input.seed)},
+      {"input.robot", bind(&c.input.robot)},
+      {"input.path", bind(&c.input.path)},
+      {"input.rate", bind(&c.input.rate)},
+      {"dds.domain_id", bind(&c.dds.domain_id)},
+      {"dds.shared_memory", bind(&c.dds.shared_memory)},
+      {"dds.multicast", bind(&c.dds.multicast)},
+      {"dds.initial_peers", bind(&c.dds.initial_peers)},
+      {"dds.discovery_server", bind(&c.dds.discovery_server)},
+      {"dds.profiles_file", bind(&c.dds.profiles_file)},
+      {"dds.interfaces", bind(&c.dds.interfaces)},
+      {"dds.liveliness_lease_s", bind(&c.dds.liveliness_lease_s)},
+      {"dds.bulk_bytes_per_s", bind(&c.dds.bulk_bytes_per_s)},
+      {"dds.max_instances", bind(&c.dds.max_instances)},
+      {"limits.max_descriptor_cells", bind(&c.limits.max_descriptor_cells)},
+      {"limits.max_geometry_points", bind(&c.limits.max_geometry_points)},
+      {"limits.max_alignment_rooms", bind(&c.limits.max_alignment_rooms)},
+      {"limits.unit_tolerance", bind(&c.limits.unit_tolerance)},
+      {"output.dir", bind(&c.output.dir)},
+      {"log.level", bind(&c.log.level)},
+      {"log.file", bind(&c.log.file)},
+      {"synthetic.rooms", bind(&c.synthetic.rooms)},
+      {"synthetic.planes", bind(&c.synthetic.planes)},
+      {"synthetic.geometry_points", bind(&c.synthetic.geometry_points)},
+      {"synthetic.request_geometry", bind(&c.synthetic.request_geometry)},
+  };
+}
+
+// Applies a YAML tree: maps nest into dotted keys, anything else is a value.
+std::string apply(const YAML::Node& node, const std::string& prefix,
+                  std::map<std::string, Setter>& table, const std::string& origin) {
+  if (node.IsMap()) {
+    for (const auto& item : node) {
+      const std::string key = prefix.empty() ? item.first.as<std::string>()
+                                             : prefix + "." + item.first.as<std::string>();
+      if (auto error = apply(item.second, key, table, origin); !error.empty()) return error;
+    }
+    return "";
+  }
+  if (prefix.empty()) return origin + ": expected a mapping of config keys";
+  const auto it = table.find(prefix);
+  if (it == table.end()) return origin + ": unknown key '" + prefix + "'";
+  if (auto error = it->second(node); !error.empty()) {
+    return origin + ": " + prefix + ": " + error;
+  }
+  return "";
+}
+
+// Value checks that the types alone do not express.
+std::string check(const AgentConfig& c) {
+  static const std::set<std::string> kInputs{"none", "sim", "dataset"};
+  static const std::set<std::string> kLevels{"trace", "debug", "info", "warn", "error", "off"};
+  if (!kInputs.count(c.input.type)) return "input.type: must be none, sim or dataset";
+  if (c.input.type == "dataset" && c.input.path.empty()) {
+    return "input.path: required when input.type is dataset";
+  }
+  if (c.input.type == "sim" && c.input.robot.empty()) {
+    return "input.robot: required when input.type is sim";
+  }
+  if (c.input.rate < 0.0) return "input.rate: must be >= 0 (0 = as fast as possible)";
+  if (c.dds.domain_id < 0 || c.dds.domain_id > 232) return "dds.domain_id: must be in 0..232";
+  if (c.dds.interfaces.empty()) return "dds.interfaces: must name at least one address";
+  if (c.dds.liveliness_lease_s <= 0.0) return "dds.liveliness_lease_s: must be > 0";
+  if (c.dds.bulk_bytes_per_s <= 0.0) return "dds.bulk_bytes_per_s: must be > 0";
+  if (c.dds.max_instances == 0) return "dds.max_instances: must be > 0";
+  if (!c.dds.multicast && c.dds.initial_peers.empty() && c.dds.discovery_server.empty()) {
+    return "dds.initial_peers: required when dds.multicast is false (no way to find peers)";
+  }
+  if (c.agent.status_period_s <= 0.0) return "agent.status_period_s: must be > 0";
+  if (c.agent.stats_period_s <= 0.0) return "agent.stats_period_s: must be > 0";
+  if (!kLevels.count(c.log.level)) return "log.level: must be trace, debug, info, warn, error or off";
+  if (c.output.dir.empty()) return "output.dir: must not be empty";
+  if (c.synthetic.rooms < 0 || c.synthetic.planes < 0 || c.synthetic.geometry_points < 0) {
+    return "synthetic: counts must be >= 0";
+  }
+  if (c.synthetic.geometry_points > static_cast<int>(c.limits.max_geometry_points)) {
+    return "synthetic.geometry_points: larger than limits.max_geometry_points";
+  }
+  return "";
+}
+
+ConfigResult load(const std::vector<std::pair<std::string, std::string>>& documents,
+                  const std::vector<std::string>& overrides) {
+  AgentConfig config;
+  auto table = keyTable(config);
+  auto fail = [](std::string message) { return ConfigResult{std::nullopt, std::move(message)}; };
+  for (const auto& [origin, text] : documents) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      return fail(origin + ": YAML error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    }
+    if (root.IsNull()) continue;  // an empty file changes nothing
+    if (auto error = apply(root, "", table, origin); !error.empty()) return fail(error);
+  }
+  for (const auto& item : overrides) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      return fail("--set " + item + ": expected key=value");
+    }
+    const std::string key = item.substr(0, eq);
+    YAML::Node value;
+    try {
+      value = YAML::Load(item.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      return fail("--set " + key + ": " + e.msg);
+    }
+    const auto it = table.find(key);
+    if (it == table.end()) return fail("--set: unknown key '" + key + "'");
+    if (auto error = it->second(value); !error.empty()) return fail("--set " + key + ": " + error);
+  }
+  if (auto error = check(config); !error.empty()) return fail(error);
+  return ConfigResult{config, ""};
+}
+
+}  // namespace
+
+ConfigResult loadConfigFromText(const std::vector<std::string>& documents,
+                                const std::vector<std::string>& overrides) {
+  std::vector<std::pair<std::string, std::string>> docs{{"defaults", defaultConfigText()}};
+  for (std::size_t i = 0; i < documents.size(); ++i) {
+    docs.emplace_back("document " + std::to_string(i + 1), documents[i]);
+  }
+  return load(docs, overrides);
+}
+
+ConfigResult loadConfig(const std::string& file, const std::vector<std::string>& overrides) {
+  std::vector<std::pair<std::string, std::string>> docs{{"defaults", defaultConfigText()}};
+  if (!file.empty()) {
+    std::ifstream in(file);
+    if (!in) return ConfigResult{std::nullopt, file + ": cannot open config file"};
+    std::stringstream text;
+    text << in.rdbuf();
+    docs.emplace_back(file, text.str());
+  }
+  return load(docs, overrides);
+}
+
+}  // namespace sgraphs::agent

@@ -1,0 +1,74 @@
+// The agent's configuration: one struct per module, nested, with defaults and units.
+// Parsed from YAML in exactly one place (config.cpp): built-in defaults (configs/agent.yaml,
+// compiled in), then the user's file, then `--set key=value` overrides. Tests build it in code.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/dds/dds_config.hpp"
+#include "common/dds/validation.hpp"
+
+namespace sgraphs::agent {
+
+struct AgentSection {
+  std::string name;               // unique per robot; empty = the host name
+  double linger_s = -1.0;         // after the input ends: serve peers this long, then exit; <0 = until signalled
+  double status_period_s = 1.0;   // AgentStatus publication period
+  double stats_period_s = 2.0;    // stats.json rewrite period
+};
+
+struct InputSection {
+  std::string type = "none";      // none | sim | dataset
+  std::string scenario = "construction_site";
+  std::uint64_t seed = 1;
+  std::string robot;              // robot of the scenario this agent is
+  std::string path;               // dataset directory (input.type: dataset)
+  double rate = 1.0;              // replay speed; 0 = as fast as possible
+};
+
+struct OutputSection {
+  std::string dir = "out/agent";  // created if missing
+};
+
+struct LogSection {
+  std::string level = "info";     // trace | debug | info | warn | error | off
+  std::string file;               // also log to this file when set
+};
+
+// Transport test input (before and beside the SLAM): publish synthetic samples.
+struct SyntheticSection {
+  int rooms = 0;                  // RoomDescriptor + RoomVertex samples to publish
+  int planes = 0;                 // PlaneVertex samples to publish
+  int geometry_points = 0;        // points of the RoomGeometry sent when a peer asks for one
+  bool request_geometry = false;  // ask each peer for the geometry of its first room
+};
+
+struct AgentConfig {
+  AgentSection agent;
+  InputSection input;
+  dds::DdsConfig dds;
+  dds::ValidationLimits limits;
+  OutputSection output;
+  LogSection log;
+  SyntheticSection synthetic;
+};
+
+struct ConfigResult {
+  std::optional<AgentConfig> config;
+  std::string error;  // names the offending key or file when config is empty
+};
+
+// `file` may be empty (defaults only). Each override is "dotted.key=value" (value as YAML).
+ConfigResult loadConfig(const std::string& file, const std::vector<std::string>& overrides);
+
+// The same from YAML text, for tests: defaults, then each document in order.
+ConfigResult loadConfigFromText(const std::vector<std::string>& documents,
+                                const std::vector<std::string>& overrides);
+
+// The compiled-in defaults file (configs/agent.yaml).
+const std::string& defaultConfigText();
+
+}  // namespace sgraphs::agent

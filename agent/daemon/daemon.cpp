@@ -1,0 +1,205 @@
+#include "agent/daemon/daemon.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "agent/daemon/synthetic.hpp"
+
+namespace sgraphs::agent {
+
+namespace {
+
+// Writes through a temporary file and a rename, so a reader never sees half a file.
+void writeAtomically(const std::filesystem::path& path, const std::string& text) {
+  const auto tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text << '\n';
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+template <class... Fs>
+struct Overloaded : Fs... {
+  using Fs::operator()...;
+};
+template <class... Fs>
+Overloaded(Fs...) -> Overloaded<Fs...>;
+
+}  // namespace
+
+Daemon::Daemon(AgentConfig config)
+    : config_(std::move(config)),
+      incarnation_(std::random_device{}() ^
+                   static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count())),
+      started_(std::chrono::steady_clock::now()) {
+  std::error_code error;
+  std::filesystem::create_directories(config_.output.dir, error);
+  if (error) {
+    throw std::runtime_error("output.dir: cannot create '" + config_.output.dir + "': " +
+                             error.message());
+  }
+  transport_ = std::make_unique<Transport>(config_.dds, config_.limits, config_.agent.name, queue_);
+  spdlog::info("agent '{}' on DDS domain {} (interfaces {}, shm {}, multicast {})",
+               config_.agent.name, config_.dds.domain_id, fmt::join(config_.dds.interfaces, ","),
+               config_.dds.shared_memory ? "on" : "off", config_.dds.multicast ? "on" : "off");
+}
+
+Daemon::~Daemon() = default;
+
+double Daemon::uptime() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+void Daemon::run(const std::atomic<bool>& stop) {
+  publishStatus("starting");
+  publishSynthetic();
+  // With no input to play, the input has ended at once; a bare peer serves until signalled.
+  input_ended_s_ = uptime();
+  const auto status_period = std::chrono::duration<double>(config_.agent.status_period_s);
+  auto next_tick = std::chrono::steady_clock::now();
+  auto next_stats = next_tick;
+  while (!stop.load()) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next_tick) {
+      onTick();
+      next_tick = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(status_period);
+    }
+    if (now >= next_stats) {
+      writeOutputs();
+      next_stats = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(config_.agent.stats_period_s));
+    }
+    if (config_.agent.linger_s >= 0.0 && input_ended_s_ >= 0.0 &&
+        uptime() - input_ended_s_ >= config_.agent.linger_s) {
+      spdlog::info("input ended {:.1f} s ago (agent.linger_s): stopping", config_.agent.linger_s);
+      break;
+    }
+    const auto wait = std::min(next_tick, next_stats) - std::chrono::steady_clock::now();
+    auto timeout = std::chrono::duration_cast<std::chrono::milliseconds>(wait);
+    timeout = std::clamp(timeout, std::chrono::milliseconds(1), std::chrono::milliseconds(100));
+    if (auto event = queue_.pop(timeout)) handle(std::move(*event));
+  }
+  publishStatus("stopping");
+  writeOutputs();
+}
+
+void Daemon::handle(Event&& event) {
+  const std::string& self = config_.agent.name;
+  std::visit(
+      Overloaded{
+          [&](StatusReceived& e) {
+            if (auto change = peers_.onStatus(e.status.agent().to_string(), e.status.incarnation(),
+                                              e.writer, uptime())) {
+              spdlog::info("peer {} {} ({} alive)", change->peer, toString(change->change),
+                           peers_.alive().size());
+            }
+          },
+          [&](WriterLost& e) {
+            if (auto change = peers_.onWriterLost(e.writer, uptime())) {
+              spdlog::info("peer {} {}: liveliness lost ({} alive)", change->peer,
+                           toString(change->change), peers_.alive().size());
+              inbox_.onPeerLeft(change->peer);
+            }
+          },
+          [&](msg::RoomDescriptor& s) {
+            inbox_.onRoomDescriptor(s);
+            const std::string peer = s.agent().to_string();
+            if (config_.synthetic.request_geometry && geometry_requested_.insert(peer).second) {
+              msg::GeometryRequest request;
+              request.requester(self);
+              request.owner(peer);
+              request.room_id(s.room_id());
+              request.revision(s.revision());
+              request.stamp_s(uptime());
+              transport_->publish(request);
+              spdlog::info("asked {} for the geometry of room {}", peer, s.room_id());
+            }
+          },
+          [&](msg::RoomVertex& s) { inbox_.onRoomVertex(s); },
+          [&](msg::PlaneVertex& s) { inbox_.onPlaneVertex(s); },
+          [&](msg::GeometryRequest& s) {
+            if (config_.synthetic.geometry_points <= 0) return;
+            auto geometry = synthetic::geometry(self, s.requester().to_string(), s.room_id(),
+                                                config_.synthetic.geometry_points);
+            geometry.stamp_s(uptime());
+            if (!transport_->publish(geometry)) {
+              spdlog::warn("could not send the geometry of room {} to {}", s.room_id(),
+                           s.requester().to_string());
+            }
+          },
+          [&](msg::RoomGeometry& s) {
+            spdlog::info("received the geometry of room {} from {} ({} points)", s.room_id(),
+                         s.owner().to_string(), s.points_room().size() / 3);
+            inbox_.onRoomGeometry(s);
+          },
+          [&](msg::Alignment& s) { inbox_.onAlignment(s); },
+      },
+      event);
+}
+
+void Daemon::onTick() { publishStatus(input_ended_s_ >= 0.0 ? "serving" : "mapping"); }
+
+void Daemon::publishStatus(const std::string& state) {
+  msg::AgentStatus status;
+  status.agent(config_.agent.name);
+  status.incarnation(incarnation_);
+  status.stamp_s(uptime());
+  status.state(state);
+  status.peers(static_cast<std::uint32_t>(peers_.alive().size()));
+  const auto total = transport_->traffic().total();
+  status.bytes_sent(total.bytes_sent);
+  status.bytes_received(total.bytes_received);
+  status.samples_rejected(transport_->rejected().total());
+  transport_->publish(status);
+}
+
+void Daemon::publishSynthetic() {
+  const auto& name = config_.agent.name;
+  const auto& syn = config_.synthetic;
+  int failed = 0;
+  for (int i = 0; i < syn.rooms; ++i) {
+    failed += !transport_->publish(synthetic::descriptor(name, i));
+    failed += !transport_->publish(synthetic::room(name, i));
+  }
+  for (int i = 0; i < syn.planes; ++i) failed += !transport_->publish(synthetic::plane(name, i));
+  if (syn.rooms > 0 || syn.planes > 0) {
+    spdlog::info("published {} synthetic rooms and {} planes ({} writes failed)", syn.rooms,
+                 syn.planes, failed);
+  }
+}
+
+void Daemon::writeOutputs() const {
+  namespace fs = std::filesystem;
+  nlohmann::json stats;
+  stats["agent"] = config_.agent.name;
+  stats["incarnation"] = incarnation_;
+  stats["uptime_s"] = uptime();
+  stats["peers"] = peers_.alive();
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& e : peers_.history()) {
+    events.push_back({{"peer", e.peer}, {"change", toString(e.change)}, {"wall_s", e.wall_s}});
+  }
+  stats["peer_events"] = events;
+  nlohmann::json topics = nlohmann::json::object();
+  for (const auto& [name, t] : transport_->traffic().snapshot()) {
+    topics[name] = {{"samples_sent", t.samples_sent},
+                    {"bytes_sent", t.bytes_sent},
+                    {"samples_received", t.samples_received},
+                    {"bytes_received", t.bytes_received}};
+  }
+  stats["topics"] = topics;
+  const auto total = transport_->traffic().total();
+  stats["bytes_sent"] = total.bytes_sent;
+  stats["bytes_received"] = total.bytes_received;
+  stats["rejected"] = transport_->rejected().snapshot();
+  stats["rejected_total"] = transport_->rejected().total();
+  const fs::path dir(config_.output.dir);
+  writeAtomically(dir / "stats.json", stats.dump(1));
+  writeAtomically(dir / "received.json", inbox_.toJson());
+}
+
+}  // namespace sgraphs::agent

@@ -1,0 +1,48 @@
+// The agent daemon: owns the transport, the peer table and the inbox, and runs the owner thread
+// that applies events in order (DESIGN §3). Lifecycle (signals, config, exit codes) is in main.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <random>
+#include <set>
+#include <string>
+
+#include "agent/daemon/config.hpp"
+#include "agent/daemon/event_queue.hpp"
+#include "agent/daemon/inbox.hpp"
+#include "agent/daemon/peer_table.hpp"
+#include "agent/daemon/transport.hpp"
+
+namespace sgraphs::agent {
+
+class Daemon {
+ public:
+  // Throws std::runtime_error when it cannot start (DDS, output directory): exit code 3.
+  explicit Daemon(AgentConfig config);
+  ~Daemon();
+
+  // Runs until `stop` is set or, once the input has ended, agent.linger_s has passed.
+  void run(const std::atomic<bool>& stop);
+
+ private:
+  void handle(Event&& event);
+  void onTick();
+  void publishStatus(const std::string& state);
+  void publishSynthetic();
+  void writeOutputs() const;
+  double uptime() const;
+
+  AgentConfig config_;
+  std::uint64_t incarnation_;
+  std::chrono::steady_clock::time_point started_;
+  EventQueue<Event> queue_;
+  std::unique_ptr<Transport> transport_;
+  PeerTable peers_;
+  RecordingInbox inbox_;
+  std::set<std::string> geometry_requested_;  // peers whose first room we asked for
+  double input_ended_s_ = -1.0;               // uptime at which the input ended; <0 = running
+};
+
+}  // namespace sgraphs::agent

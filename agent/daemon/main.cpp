@@ -1,0 +1,95 @@
+// sgraphs-agent: one robot's Multi S-Graphs daemon.
+// Lifecycle: signals, config, logging from config, construct, run, stop in reverse order.
+// Exit codes: 0 clean stop, 2 bad config, 3 failed start.
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "agent/daemon/config.hpp"
+#include "agent/daemon/daemon.hpp"
+
+namespace {
+
+constexpr int kExitBadConfig = 2;
+constexpr int kExitFailedStart = 3;
+
+std::atomic<bool> g_stop{false};
+
+void onSignal(int) { g_stop.store(true); }
+
+void installSignalHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+std::string hostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0 || name[0] == '\0') return "agent";
+  return name;
+}
+
+void setUpLogging(const sgraphs::agent::AgentConfig& config) {
+  std::vector<spdlog::sink_ptr> sinks{std::make_shared<spdlog::sinks::stderr_color_sink_mt>()};
+  if (!config.log.file.empty()) {
+    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(config.log.file));
+  }
+  auto logger = std::make_shared<spdlog::logger>("agent", sinks.begin(), sinks.end());
+  logger->set_pattern("[%H:%M:%S.%e] [" + config.agent.name + "] [%^%l%$] %v");
+  logger->set_level(spdlog::level::from_str(config.log.level));
+  spdlog::set_default_logger(logger);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sgraphs-agent: a Multi S-Graphs agent (one robot's collaborative S-Graph daemon)"};
+  std::string config_file;
+  std::vector<std::string> overrides;
+  bool print_config = false;
+  app.add_option("--config,-c", config_file, "YAML config file (keys of configs/agent.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--set,-s", overrides, "Override one key: --set dds.domain_id=7 (repeatable)");
+  app.add_flag("--print-defaults", print_config, "Print the built-in defaults and exit");
+  app.footer("Exit codes: 0 clean stop, 2 bad config, 3 failed start.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return e.get_exit_code() == 0 ? 0 : (code == 0 ? 0 : kExitBadConfig);
+  }
+  if (print_config) {
+    std::cout << sgraphs::agent::defaultConfigText();
+    return 0;
+  }
+
+  auto loaded = sgraphs::agent::loadConfig(config_file, overrides);
+  if (!loaded.config) {
+    std::cerr << "sgraphs-agent: bad config: " << loaded.error << '\n';
+    return kExitBadConfig;
+  }
+  auto config = std::move(*loaded.config);
+  if (config.agent.name.empty()) config.agent.name = hostName();
+  setUpLogging(config);
+  installSignalHandlers();
+
+  std::unique_ptr<sgraphs::agent::Daemon> daemon;
+  try {
+    daemon = std::make_unique<sgraphs::agent::Daemon>(config);
+  } catch (const std::exception& e) {
+    spdlog::error("failed to start: {}", e.what());
+    return kExitFailedStart;
+  }
+  daemon->run(g_stop);
+  daemon.reset();
+  spdlog::info("stopped cleanly");
+  return 0;
+}

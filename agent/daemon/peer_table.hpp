@@ -1,0 +1,46 @@
+// Which peers are alive: joined on their first status, left when their liveliness is lost,
+// rejoined when they speak again (a restart shows as a new incarnation). Pure, single-threaded.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sgraphs::agent {
+
+enum class PeerChange { kJoined, kLeft, kRejoined, kRestarted };
+
+const char* toString(PeerChange change);
+
+struct PeerEvent {
+  PeerChange change;
+  std::string peer;
+  double wall_s;  // seconds since this agent started
+};
+
+class PeerTable {
+ public:
+  // A status sample from `peer`, written by the DDS writer `writer` (an opaque handle).
+  std::optional<PeerEvent> onStatus(const std::string& peer, std::uint64_t incarnation,
+                                    const std::string& writer, double wall_s);
+  // The DDS writer `writer` lost its liveliness.
+  std::optional<PeerEvent> onWriterLost(const std::string& writer, double wall_s);
+
+  std::vector<std::string> alive() const;
+  bool isAlive(const std::string& peer) const;
+  const std::vector<PeerEvent>& history() const { return history_; }
+
+ private:
+  struct Peer {
+    bool alive = false;
+    std::uint64_t incarnation = 0;
+    std::string writer;
+    double last_heard_s = 0.0;
+  };
+  std::map<std::string, Peer> peers_;
+  std::vector<PeerEvent> history_;
+};
+
+}  // namespace sgraphs::agent

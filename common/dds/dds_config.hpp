@@ -1,0 +1,24 @@
+// The DDS options of an agent (DESIGN §8, `dds.*`). Plain data; parsed from YAML in agent/.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sgraphs::dds {
+
+struct DdsConfig {
+  int domain_id = 0;                                 // 0..232 (port formula 7400 + 250·domain)
+  bool shared_memory = true;                         // add the SHM transport next to UDPv4
+  bool multicast = true;                             // multicast discovery; off = initial peers only
+  std::vector<std::string> initial_peers;            // "IP" or "IP:PORT" (no port: well-known ones)
+  std::string discovery_server;                      // "IP:PORT[#ID]": be a client of that server
+  std::string profiles_file;                         // Fast DDS XML profiles; its default
+                                                     // participant profile replaces the above
+  std::vector<std::string> interfaces{"127.0.0.1"};  // addresses or interface names DDS may use
+  double liveliness_lease_s = 2.0;                   // a peer is lost after this long unheard
+  double bulk_bytes_per_s = 4.0e6;                   // flow controller rate of bulk topics
+  std::uint32_t max_instances = 20000;               // per keyed state topic (rooms, planes)
+};
+
+}  // namespace sgraphs::dds

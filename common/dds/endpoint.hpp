@@ -1,0 +1,118 @@
+// Typed RAII writer and reader over a generated type T with its PubSubType.
+// The reader's listener runs on Fast DDS threads: it takes every sample in a loop and hands each
+// peer sample (never our own participant's) to a callback that must only validate and enqueue
+// (DESIGN §3).
+#pragma once
+
+#include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/qos.hpp"
+#include "common/dds/traffic.hpp"
+
+namespace sgraphs::dds {
+
+template <class T, class PubSubType>
+class Writer {
+ public:
+  Writer(Participant& participant, const std::string& topic_name, TopicKind kind,
+         TrafficCounters& counters)
+      : participant_(participant), traffic_(counters.topic(topic_name)) {
+    auto* topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    writer_ = participant.publisher()->create_datawriter(topic, writerQos(kind, participant.config()));
+    if (writer_ == nullptr) throw std::runtime_error("cannot create DDS writer on " + topic_name);
+  }
+  ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // Returns false if Fast DDS refused the sample (resource limits, blocking timeout).
+  bool write(const T& sample) {
+    T copy = sample;  // Fast DDS takes a non-const pointer
+    if (!writer_->write(&copy)) return false;
+    eprosima::fastdds::dds::PublicationMatchedStatus matched;
+    writer_->get_publication_matched_status(matched);
+    const std::uint64_t readers = std::max(1, matched.current_count);
+    traffic_.samples_sent += 1;
+    traffic_.bytes_sent += readers * wireBytes(T::getCdrSerializedSize(sample));
+    return true;
+  }
+
+  int matchedReaders() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus matched;
+    writer_->get_publication_matched_status(matched);
+    return matched.current_count;
+  }
+
+ private:
+  Participant& participant_;
+  TopicTraffic& traffic_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+template <class T, class PubSubType>
+class Reader : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  using SampleHandler = std::function<void(T&&, const eprosima::fastdds::dds::SampleInfo&)>;
+  using LivelinessHandler =
+      std::function<void(const eprosima::fastdds::dds::LivelinessChangedStatus&)>;
+
+  Reader(Participant& participant, const std::string& topic_name, TopicKind kind,
+         TrafficCounters& counters, SampleHandler on_sample,
+         LivelinessHandler on_liveliness = nullptr)
+      : participant_(participant),
+        traffic_(counters.topic(topic_name)),
+        on_sample_(std::move(on_sample)),
+        on_liveliness_(std::move(on_liveliness)) {
+    auto* topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    reader_ = participant.subscriber()->create_datareader(
+        topic, readerQos(kind, participant.config()), this);
+    if (reader_ == nullptr) throw std::runtime_error("cannot create DDS reader on " + topic_name);
+  }
+  ~Reader() override {
+    reader_->set_listener(nullptr);
+    participant_.subscriber()->delete_datareader(reader_);
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    T sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    const auto self = participant_.get()->guid().guidPrefix;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      // Our own participant's samples come back through our readers: not a peer's, skipped.
+      if (!info.valid_data ||
+          eprosima::fastrtps::rtps::iHandle2GUID(info.publication_handle).guidPrefix == self) {
+        continue;
+      }
+      traffic_.samples_received += 1;
+      traffic_.bytes_received += wireBytes(T::getCdrSerializedSize(sample));
+      on_sample_(std::move(sample), info);
+      sample = T();
+    }
+  }
+
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
+    if (on_liveliness_) on_liveliness_(status);
+  }
+
+ private:
+  using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+  Participant& participant_;
+  TopicTraffic& traffic_;
+  SampleHandler on_sample_;
+  LivelinessHandler on_liveliness_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace sgraphs::dds

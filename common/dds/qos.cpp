@@ -1,0 +1,62 @@
+#include "common/dds/qos.hpp"
+
+#include "common/dds/participant.hpp"
+
+namespace sgraphs::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+// Keyed topics: the default ResourceLimitsQosPolicy allows only 10 instances, and writes past
+// it fail silently, so the limits are explicit. Depth 1 per key: the latest revision wins.
+template <class Qos>
+void applyCommon(Qos& qos, TopicKind kind, const DdsConfig& config) {
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1.0);
+  const bool durable = kind == TopicKind::kStatus || kind == TopicKind::kState;
+  qos.durability().kind =
+      durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = kind == TopicKind::kRequest ? 8 : 1;
+  const auto instances = static_cast<int32_t>(config.max_instances);
+  qos.resource_limits().max_instances = instances;
+  qos.resource_limits().max_samples_per_instance = qos.history().depth;
+  qos.resource_limits().max_samples = instances * qos.history().depth;
+  qos.resource_limits().allocated_samples = 64;
+  // Writers and readers of one agent must detect a silent peer: automatic liveliness with the
+  // configured lease (only meaningful on the status topic, harmless elsewhere).
+  if (kind == TopicKind::kStatus) {
+    qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().lease_duration = eprosima::fastrtps::Duration_t(config.liveliness_lease_s);
+  }
+}
+
+}  // namespace
+
+fdds::DataWriterQos writerQos(TopicKind kind, const DdsConfig& config) {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  applyCommon(qos, kind, config);
+  if (kind == TopicKind::kStatus) {
+    qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(config.liveliness_lease_s / 4.0);
+  }
+  if (kind == TopicKind::kBulk) {
+    qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+    qos.publish_mode().flow_controller_name = kBulkFlowController;
+  }
+  // Unbounded sequences need reallocation for large samples (PREALLOCATED_MEMORY_MODE rejects
+  // them); this is Fast DDS' default, set here so that nobody "optimises" it away.
+  qos.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return qos;
+}
+
+fdds::DataReaderQos readerQos(TopicKind kind, const DdsConfig& config) {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  applyCommon(qos, kind, config);
+  qos.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return qos;
+}
+
+}  // namespace sgraphs::dds

@@ -1,0 +1,39 @@
+#include "common/dds/traffic.hpp"
+
+namespace sgraphs::dds {
+
+std::uint64_t wireBytes(std::uint64_t serialized) {
+  constexpr std::uint64_t kPerDatagram = 20 + 8 + 20 + 12 + 60;
+  constexpr std::uint64_t kFragment = 64000;  // Fast DDS' UDP fragment payload, about
+  const std::uint64_t payload = serialized + 4;
+  const std::uint64_t datagrams = (payload + kFragment - 1) / kFragment;
+  return payload + datagrams * kPerDatagram;
+}
+
+TopicTraffic& TrafficCounters::topic(const std::string& name) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return topics_[name];
+}
+
+std::map<std::string, TrafficCounters::Totals> TrafficCounters::snapshot() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::map<std::string, Totals> out;
+  for (const auto& [name, t] : topics_) {
+    out[name] = Totals{t.samples_sent.load(), t.bytes_sent.load(), t.samples_received.load(),
+                       t.bytes_received.load()};
+  }
+  return out;
+}
+
+TrafficCounters::Totals TrafficCounters::total() const {
+  Totals sum;
+  for (const auto& [name, t] : snapshot()) {
+    sum.samples_sent += t.samples_sent;
+    sum.bytes_sent += t.bytes_sent;
+    sum.samples_received += t.samples_received;
+    sum.bytes_received += t.bytes_received;
+  }
+  return sum;
+}
+
+}  // namespace sgraphs::dds

@@ -1,0 +1,46 @@
+# Defaults of sgraphs-agent. Every key the agent knows is here; a key not listed is an error.
+# Order of precedence: this file (compiled in), then --config FILE, then --set key=value.
+agent:
+  name: ""               # unique per robot; empty = the host name
+  linger_s: -1           # after the input ends, serve peers this long (s), then exit; -1 = until signalled
+  status_period_s: 1.0   # AgentStatus period (s)
+  stats_period_s: 2.0    # stats.json rewrite period (s)
+
+input:
+  type: none             # none (bare peer) | sim | dataset
+  scenario: construction_site   # input.type sim: built-in name or a scenario file
+  seed: 1
+  robot: ""              # which robot of the scenario this agent is
+  path: ""               # input.type dataset: DIR/<robot> written by `sgraphs-sim export`
+  rate: 1.0              # replay speed (1 = real time); 0 = as fast as possible
+
+dds:
+  domain_id: 0           # 0..232; ports 7400 + 250 * domain
+  shared_memory: true    # SHM transport beside UDPv4 (off across containers without shared IPC)
+  multicast: true        # multicast discovery; false = initial_peers / discovery_server only
+  initial_peers: []      # ["198.18.0.2", "198.18.0.3:7412"]; no port = the domain's well-known ones
+  discovery_server: ""   # "IP:PORT[#ID]" of a `fastdds discovery` server; "" = no server
+  profiles_file: ""      # Fast DDS XML profiles; its default participant profile replaces the above
+  interfaces: [127.0.0.1]  # addresses or interface names DDS may use; nothing else is touched
+  liveliness_lease_s: 2.0  # a silent peer is dropped after this long (s)
+  bulk_bytes_per_s: 4000000  # flow controller rate of room geometry (bytes/s)
+  max_instances: 20000   # rooms / planes per keyed topic (Fast DDS' default of 10 drops writes)
+
+limits:                  # bounds on samples received from peers
+  max_descriptor_cells: 36000
+  max_geometry_points: 400000
+  max_alignment_rooms: 4096
+  unit_tolerance: 0.001  # | |n| - 1 | allowed for normals and quaternions
+
+output:
+  dir: out/agent         # trajectory.tum, map.json, stats.json, ... land here
+
+log:
+  level: info            # trace | debug | info | warn | error | off
+  file: ""               # also log here when set
+
+synthetic:               # transport test input: publish made-up samples
+  rooms: 0               # RoomDescriptor + RoomVertex samples
+  planes: 0              # PlaneVertex samples
+  geometry_points: 0     # size of the RoomGeometry answered to a request
+  request_geometry: false  # ask each peer for the geometry of its first room
