@@ -1,0 +1,67 @@
+// One simulated scenario: the building, its ray-casting world and each robot's ground-truth
+// and odometry trajectory at the frame rate. This is the single code path behind both the sim
+// sensor source and `sgraphs-sim export`, so the two give identical frames and scans.
+//
+// Frames: robot time t_k = k / frame_rate_hz. The sensor frame sits sensor_height above the
+// robot's footprint, x forward, z up. T_world_odom = T_world_sensor_true(0), so that
+// T_odom_sensor(0) = identity and, at ground truth, T_world_sensor = T_world_odom * T_odom_sensor.
+//
+// Random streams: clutter from building.seed (the building is fixed per scenario); odometry
+// drift and LiDAR noise/dropouts from the run seed (--seed), one stream per robot and, for
+// scans, per frame index: a scan depends only on (scenario, seed, robot, index).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/box_world.hpp"
+#include "sim/building.hpp"
+#include "sim/lidar.hpp"
+#include "sim/scenario.hpp"
+#include "sim/trajectory.hpp"
+
+namespace sgraphs::sim {
+
+constexpr double kFrameRateHz = 10.0;
+
+struct RobotRun {
+  RobotSpec spec;
+  Route route;
+  LidarModel lidar;
+  Isometry3 T_world_odom = Isometry3::Identity();
+  std::vector<Isometry3> T_world_sensor;  // ground truth, one per frame
+  std::vector<Isometry3> T_odom_sensor;   // drifting odometry, one per frame
+
+  std::size_t frames() const { return T_world_sensor.size(); }
+  static double stamp(std::size_t index) { return static_cast<double>(index) / kFrameRateHz; }
+  double duration_s() const { return frames() == 0 ? 0.0 : stamp(frames() - 1); }
+  Isometry3 T_odom_sensor_true(std::size_t index) const { return T_world_odom.inverse() * T_world_sensor[index]; }
+};
+
+class Simulation {
+ public:
+  // Plans every robot (or only `only_robot` if non-empty; unknown name -> ScenarioError).
+  // Throws ScenarioError on a bad scenario.
+  Simulation(Scenario scenario, std::uint64_t seed, const std::string& only_robot = "");
+
+  const Scenario& scenario() const { return scenario_; }
+  std::uint64_t seed() const { return seed_; }
+  const Building& building() const { return building_; }
+  const World& world() const { return *world_; }
+  const std::vector<RobotRun>& robots() const { return robots_; }
+  const RobotRun* robot(const std::string& name) const;
+
+  // The scan of one frame, in the sensor frame; the same for the same (seed, robot, index).
+  Scan scan(const RobotRun& robot, std::size_t index) const;
+
+ private:
+  Scenario scenario_;
+  std::uint64_t seed_;
+  Building building_;
+  std::unique_ptr<BoxWorld> world_;
+  std::vector<RobotRun> robots_;
+};
+
+}  // namespace sgraphs::sim

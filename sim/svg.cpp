@@ -1,0 +1,73 @@
+#include "sim/svg.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace sgraphs::sim {
+namespace {
+
+const char* kColours[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b",
+                          "#e377c2", "#17becf", "#bcbd22", "#7f7f7f", "#393b79", "#637939",
+                          "#8c6d31", "#843c39", "#7b4173", "#3182bd"};
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.3f", v);
+  return b;
+}
+
+}  // namespace
+
+std::string renderSvg(const Simulation& sim) {
+  const Building& b = sim.building();
+  Eigen::Vector2d lo = b.boxes.empty() ? Eigen::Vector2d(0, 0) : Eigen::Vector2d(b.boxes[0].min.head<2>());
+  Eigen::Vector2d hi = lo;
+  for (const auto& box : b.boxes) {
+    lo = lo.cwiseMin(box.min.head<2>());
+    hi = hi.cwiseMax(box.max.head<2>());
+  }
+  const double scale = 20.0, margin = 1.0;  // px per m, m
+  const Eigen::Vector2d size = (hi - lo) + Eigen::Vector2d::Constant(2 * margin);
+  // World y points up; SVG y points down.
+  auto X = [&](double x) { return num((x - lo.x() + margin) * scale); };
+  auto Y = [&](double y) { return num((hi.y() - y + margin) * scale); };
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(size.x() * scale) << "\" height=\""
+    << num(size.y() * scale) << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s << "<title>" << sim.scenario().name << "</title>\n";
+  for (const auto& sp : b.spaces) {
+    const char* fill = sp.spec.kind == SpaceKind::Room ? "#f4f1e8" : "#eef2f6";
+    s << "<rect x=\"" << X(sp.spec.min.x()) << "\" y=\"" << Y(sp.spec.max.y()) << "\" width=\""
+      << num((sp.spec.max - sp.spec.min).x() * scale) << "\" height=\"" << num((sp.spec.max - sp.spec.min).y() * scale)
+      << "\" fill=\"" << fill << "\"/>\n";
+  }
+  for (const auto& box : b.boxes) {
+    if (box.min.z() > b.floorZ() + b.spec.door_height - 1e-6) continue;  // lintels
+    const char* fill = box.surface == Surface::Wall ? "#333333" : box.surface == Surface::Pillar ? "#777777" : "#b09060";
+    s << "<rect x=\"" << X(box.min.x()) << "\" y=\"" << Y(box.max.y()) << "\" width=\""
+      << num((box.max - box.min).x() * scale) << "\" height=\"" << num((box.max - box.min).y() * scale)
+      << "\" fill=\"" << fill << "\"/>\n";
+  }
+  for (const auto& sp : b.spaces) {
+    s << "<text x=\"" << X(sp.centre().x()) << "\" y=\"" << Y(sp.centre().y())
+      << "\" font-family=\"sans-serif\" font-size=\"14\" text-anchor=\"middle\" fill=\"#555\">" << sp.spec.name
+      << "</text>\n";
+  }
+  std::size_t i = 0;
+  for (const auto& run : sim.robots()) {
+    const char* colour = kColours[i++ % (sizeof(kColours) / sizeof(kColours[0]))];
+    s << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" stroke-opacity=\"0.8\" points=\"";
+    for (std::size_t k = 0; k < run.frames(); k += 5)
+      s << X(run.T_world_sensor[k].translation().x()) << "," << Y(run.T_world_sensor[k].translation().y()) << " ";
+    s << "\"/>\n";
+    const Vector3 p0 = run.T_world_sensor.front().translation();
+    s << "<circle cx=\"" << X(p0.x()) << "\" cy=\"" << Y(p0.y()) << "\" r=\"6\" fill=\"" << colour << "\"/>\n";
+    s << "<text x=\"" << X(p0.x()) << "\" y=\"" << Y(p0.y() + 0.5)
+      << "\" font-family=\"sans-serif\" font-size=\"14\" font-weight=\"bold\" fill=\"" << colour << "\">"
+      << run.spec.name << "</text>\n";
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
+}  // namespace sgraphs::sim
