@@ -42,7 +42,7 @@ std::vector<Matrix3> estimateCovariances(const PointCloud& points, int num_neigh
   if (points.size() < 3) return covariances;
 
   const CloudAdaptor adaptor{points};
-  const KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  const KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(20));
   const auto k = static_cast<std::size_t>(
       std::clamp<std::size_t>(static_cast<std::size_t>(std::max(num_neighbors, 3)), 3,
                               points.size()));

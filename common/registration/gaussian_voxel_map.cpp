@@ -13,7 +13,6 @@ void GaussianVoxelMap::rehash(std::size_t capacity) {
   slot_key_.assign(std::size_t{1} << bits, 0);
   slot_voxel_.assign(std::size_t{1} << bits, -1);
   slot_mask_ = (std::size_t{1} << bits) - 1;
-  slot_shift_ = 64 - bits;
   for (std::size_t i = 0; i < voxel_keys_.size(); ++i) {
     std::size_t slot = slotOf(voxel_keys_[i]);
     while (slot_voxel_[slot] >= 0) slot = (slot + 1) & slot_mask_;
@@ -35,29 +34,41 @@ std::int32_t GaussianVoxelMap::findOrAdd(VoxelKey key) {
   slot_voxel_[slot] = index;
   voxels_.emplace_back();
   voxel_keys_.push_back(key);
-  sum_points_.push_back(Vector3::Zero());
-  sum_covariances_.push_back(Matrix3::Zero());
   return index;
 }
 
 bool GaussianVoxelMap::insert(const PointCloud& points, const std::vector<Matrix3>& covariances,
                               const Isometry3& T_map_points) {
   if (points.size() != covariances.size() || !(resolution_m_ > 0.0)) return false;
+  // Reserve for the worst case (one voxel per point), and size the table once: growth by
+  // reallocation showed up as page faults dominating the build time. reserve() does not
+  // touch the pages it does not use.
+  const std::size_t max_voxels = voxels_.size() + points.size();
+  voxels_.reserve(max_voxels);
+  voxel_keys_.reserve(max_voxels);
+  if (2 * max_voxels > slot_voxel_.size()) rehash(2 * max_voxels);
+
+  // Voxels hold means between calls; turn them back into sums while accumulating, which
+  // saves keeping a second set of accumulators per voxel.
+  for (GaussianVoxel& voxel : voxels_) {
+    voxel.mean *= static_cast<double>(voxel.count);
+    voxel.covariance *= static_cast<double>(voxel.count);
+  }
   const Matrix3 R = T_map_points.linear();
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) continue;
     const Vector3 p_map = T_map_points * points[i];
     const auto key = voxelKeyOf(p_map, inv_resolution_);
     if (!key) continue;
-    const auto index = static_cast<std::size_t>(findOrAdd(*key));
-    sum_points_[index] += p_map;
-    sum_covariances_[index] += R * covariances[i] * R.transpose();
-    ++voxels_[index].count;
+    GaussianVoxel& voxel = voxels_[static_cast<std::size_t>(findOrAdd(*key))];
+    voxel.mean += p_map;
+    voxel.covariance += R * covariances[i] * R.transpose();
+    ++voxel.count;
   }
-  for (std::size_t i = 0; i < voxels_.size(); ++i) {
-    const double inv_count = 1.0 / static_cast<double>(voxels_[i].count);
-    voxels_[i].mean = sum_points_[i] * inv_count;
-    voxels_[i].covariance = sum_covariances_[i] * inv_count;
+  for (GaussianVoxel& voxel : voxels_) {
+    const double inv_count = 1.0 / static_cast<double>(voxel.count);
+    voxel.mean *= inv_count;
+    voxel.covariance *= inv_count;
   }
   return true;
 }

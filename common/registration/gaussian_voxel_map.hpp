@@ -52,23 +52,26 @@ class GaussianVoxelMap {
 
  private:
   std::size_t slotOf(VoxelKey key) const {
-    // Fibonacci hashing: the high bits of key * 2^64/phi spread packed neighbours apart.
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> slot_shift_);
+    // A multiplicative hash alone is linear in (x, y, z) and clusters lattice keys (long
+    // probe runs); the xor-shift-multiply finaliser of MurmurHash3 mixes all bits first.
+    key ^= key >> 33;
+    key *= 0xFF51AFD7ED558CCDULL;
+    key ^= key >> 33;
+    key *= 0xC4CEB9FE1A85EC53ULL;
+    key ^= key >> 33;
+    return static_cast<std::size_t>(key) & slot_mask_;
   }
   std::int32_t findOrAdd(VoxelKey key);
   void rehash(std::size_t capacity);
 
   double resolution_m_;
   double inv_resolution_;
-  std::vector<GaussianVoxel> voxels_;     // finalised Gaussians, hot in the VGICP loop
+  std::vector<GaussianVoxel> voxels_;  // finalised Gaussians, hot in the VGICP loop
   std::vector<VoxelKey> voxel_keys_;
-  std::vector<Vector3> sum_points_;       // accumulators, so that insert() can be repeated
-  std::vector<Matrix3> sum_covariances_;
   // Flat hash table: slot -> (key, index into voxels_); index -1 marks an empty slot.
   std::vector<VoxelKey> slot_key_;
   std::vector<std::int32_t> slot_voxel_;
   std::size_t slot_mask_ = 0;
-  int slot_shift_ = 64;
 };
 
 }  // namespace sgraphs

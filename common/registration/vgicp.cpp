@@ -68,9 +68,12 @@ class VgicpCost {
   // Residual d = mu_v - T p with the right perturbation T exp(xi), xi = (rho, phi):
   //   T exp(xi) p ~ R p + t + R rho - R [p]x phi   =>   J = dd/dxi = [-R, R [p]x].
   // The dependence of the weight (C_v + R C_i R^T)^-1 on R is neglected, as in GICP.
-  Linearisation linearise(const Isometry3& T_target_source) const {
+  // Also records the correspondences, so that error() can score trial poses on the same set.
+  Linearisation linearise(const Isometry3& T_target_source) {
     const Matrix3 R = T_target_source.linear();
+    const std::size_t num_offsets = offsets_.size();
     const auto n = static_cast<std::int64_t>(source_.size());
+    correspondences_.resize(source_.size() * num_offsets);
     std::vector<Linearisation> partial(static_cast<std::size_t>(num_threads_));
 
 #pragma omp parallel num_threads(num_threads_)
@@ -86,9 +89,11 @@ class VgicpCost {
         J.leftCols<3>() = -R;
         J.rightCols<3>() = R * skew(p_source);
 
+        std::int32_t* slots = &correspondences_[static_cast<std::size_t>(i) * num_offsets];
         bool matched = false;
-        for (const Eigen::Vector3i& offset : offsets_) {
-          const Eigen::Vector3i c = cell + offset;
+        for (std::size_t k = 0; k < num_offsets; ++k) {
+          slots[k] = -1;
+          const Eigen::Vector3i c = cell + offsets_[k];
           const auto key = packVoxelKey(c.x(), c.y(), c.z());
           if (!key) continue;
           const std::int64_t index = target_.findIndex(*key);
@@ -96,6 +101,7 @@ class VgicpCost {
           const GaussianVoxel& voxel = target_.voxels()[static_cast<std::size_t>(index)];
           const Vector3 d = voxel.mean - p_target;
           if (d.squaredNorm() > max_sq_distance_) continue;
+          slots[k] = static_cast<std::int32_t>(index);
 
           const Matrix3 W = (voxel.covariance + RCR).inverse();
           const Vector3 Wd = W * d;
@@ -120,11 +126,41 @@ class VgicpCost {
     return total;
   }
 
+  // E at a trial pose over the correspondences of the last linearise(). Fixing them keeps
+  // the LM acceptance test smooth: re-associating would let points jumping between voxels
+  // (far points under a few degrees of rotation) dominate the comparison and stall LM.
+  double error(const Isometry3& T_target_source) const {
+    const Matrix3 R = T_target_source.linear();
+    const std::size_t num_offsets = offsets_.size();
+    const auto n = static_cast<std::int64_t>(source_.size());
+    double total = 0.0;
+#pragma omp parallel for num_threads(num_threads_) schedule(guided, 64) reduction(+ : total)
+    for (std::int64_t i = 0; i < n; ++i) {
+      const std::int32_t* slots = &correspondences_[static_cast<std::size_t>(i) * num_offsets];
+      const Vector3 p_target = T_target_source * source_[i];
+      Matrix3 RCR;
+      bool have_rcr = false;
+      for (std::size_t k = 0; k < num_offsets; ++k) {
+        if (slots[k] < 0) continue;
+        if (!have_rcr) {
+          RCR = R * source_covariances_[i] * R.transpose();
+          have_rcr = true;
+        }
+        const GaussianVoxel& voxel = target_.voxels()[static_cast<std::size_t>(slots[k])];
+        const Vector3 d = voxel.mean - p_target;
+        total += d.dot((voxel.covariance + RCR).inverse() * d);
+      }
+    }
+    return total;
+  }
+
  private:
   const GaussianVoxelMap& target_;
   const PointCloud& source_;
   const std::vector<Matrix3>& source_covariances_;
   std::vector<Eigen::Vector3i> offsets_;
+  // Voxel index (or -1) per (source point, offset) from the last linearise().
+  std::vector<std::int32_t> correspondences_;
   double max_sq_distance_;
   int num_threads_;
 };
@@ -154,7 +190,7 @@ RegistrationResult alignVGICP(const GaussianVoxelMap& target, const PointCloud& 
     return result;
   }
 
-  const VgicpCost cost(target, source, source_covariances, settings);
+  VgicpCost cost(target, source, source_covariances, settings);
   Isometry3 T = T_target_source_guess;
   Linearisation lin = cost.linearise(T);
   double lambda = settings.lambda;
@@ -163,23 +199,24 @@ RegistrationResult alignVGICP(const GaussianVoxelMap& target, const PointCloud& 
        ++iteration) {
     result.iterations = iteration + 1;
     bool small_step = false;
+    bool accepted = false;
     for (int inner = 0; inner < std::max(settings.max_inner_iterations, 1); ++inner) {
       const Vector6 delta =
           (lin.H + lambda * Matrix6::Identity()).ldlt().solve(-lin.b);
       small_step = delta.tail<3>().norm() < settings.rotation_eps_rad &&
                    delta.head<3>().norm() < settings.translation_eps_m;
       const Isometry3 T_candidate = T * expSE3(delta);
-      Linearisation candidate = cost.linearise(T_candidate);
-      if (candidate.num_correspondences > 0 && candidate.error <= lin.error) {
+      if (cost.error(T_candidate) <= lin.error) {
         T = T_candidate;
-        lin = candidate;
         lambda = std::max(lambda * 0.1, 1e-12);
+        accepted = true;
         break;
       }
       // Worse: damp more (towards a short gradient step) and retry from the same pose.
       lambda *= 10.0;
       if (small_step) break;
     }
+    if (accepted) lin = cost.linearise(T);  // new correspondences at the new pose
     if (small_step) {
       result.converged = true;
       break;
@@ -199,15 +236,44 @@ PreparedCloud prepareCloud(const PointCloud& points, const RegistrationSettings&
   return prepared;
 }
 
+RegistrationResult alignVGICP(const std::vector<GaussianVoxelMap>& target_levels,
+                              const PointCloud& source,
+                              const std::vector<Matrix3>& source_covariances,
+                              const Isometry3& T_target_source_guess,
+                              const RegistrationSettings& settings) {
+  RegistrationResult result;
+  result.T_target_source = T_target_source_guess;
+  int iterations = 0;
+  for (const GaussianVoxelMap& level : target_levels) {
+    result = alignVGICP(level, source, source_covariances, result.T_target_source, settings);
+    iterations += result.iterations;
+  }
+  result.iterations = iterations;
+  return result;
+}
+
+std::vector<GaussianVoxelMap> buildVoxelMaps(const PreparedCloud& target,
+                                             const RegistrationSettings& settings) {
+  std::vector<double> resolutions;
+  if (settings.coarse_voxel_resolution_m > settings.voxel_resolution_m) {
+    resolutions.push_back(settings.coarse_voxel_resolution_m);
+  }
+  resolutions.push_back(settings.voxel_resolution_m);
+  std::vector<GaussianVoxelMap> maps;
+  for (double resolution : resolutions) {
+    maps.emplace_back(resolution);
+    maps.back().insert(target.points, target.covariances);
+  }
+  return maps;
+}
+
 RegistrationResult align(const PointCloud& target_points, const PointCloud& source_points,
                          const Isometry3& T_target_source_guess,
                          const RegistrationSettings& settings) {
   const PreparedCloud target = prepareCloud(target_points, settings);
   const PreparedCloud source = prepareCloud(source_points, settings);
-  GaussianVoxelMap target_map(settings.voxel_resolution_m);
-  target_map.insert(target.points, target.covariances);
-  return alignVGICP(target_map, source.points, source.covariances, T_target_source_guess,
-                    settings);
+  return alignVGICP(buildVoxelMaps(target, settings), source.points, source.covariances,
+                    T_target_source_guess, settings);
 }
 
 }  // namespace sgraphs

@@ -28,8 +28,11 @@ struct RegistrationSettings {
   // Preprocessing, used by align() only (alignVGICP takes prepared inputs).
   double downsampling_resolution_m = 0.25;  // voxel for centroid downsampling; <= 0: none
   int num_neighbors = 20;                   // k for per-point covariances
-  // Target Gaussians.
-  double voxel_resolution_m = 1.0;  // target voxel size (m): ~1 m outdoors, 0.2-0.5 m indoors
+  // Target Gaussians. The fine voxel sets the accuracy (near the downsampling resolution, a
+  // voxel holds about one point and VGICP approaches GICP's accuracy); the coarse stage
+  // widens the basin of convergence (±0.5 m, ±10° on the LiDAR pair) before it.
+  double voxel_resolution_m = 0.25;        // fine (final) voxel size (m)
+  double coarse_voxel_resolution_m = 1.0;  // first stage (m); <= voxel_resolution_m: none
   VoxelSearch voxel_search = VoxelSearch::kDirect1;
   // Optimiser.
   int max_iterations = 64;         // outer LM iterations (linearisations)
@@ -70,6 +73,15 @@ RegistrationResult alignVGICP(const GaussianVoxelMap& target, const PointCloud& 
                               const Isometry3& T_target_source_guess,
                               const RegistrationSettings& settings);
 
+// Coarse to fine: target_levels ordered from coarse to fine, each stage starting from the
+// previous estimate. The result is the last stage's (its H, fitness, inliers), with the
+// iterations of all stages summed.
+RegistrationResult alignVGICP(const std::vector<GaussianVoxelMap>& target_levels,
+                              const PointCloud& source,
+                              const std::vector<Matrix3>& source_covariances,
+                              const Isometry3& T_target_source_guess,
+                              const RegistrationSettings& settings);
+
 // A cloud ready for registration: downsampled points and their covariances.
 struct PreparedCloud {
   PointCloud points;
@@ -77,7 +89,12 @@ struct PreparedCloud {
 };
 PreparedCloud prepareCloud(const PointCloud& points, const RegistrationSettings& settings);
 
-// Convenience: downsampling, covariances and the target voxel map, then alignVGICP.
+// The target Gaussians of every stage (coarse first, then voxel_resolution_m).
+std::vector<GaussianVoxelMap> buildVoxelMaps(const PreparedCloud& target,
+                                             const RegistrationSettings& settings);
+
+// Convenience: downsampling, covariances and the target voxel maps, then coarse-to-fine
+// alignVGICP.
 RegistrationResult align(const PointCloud& target_points, const PointCloud& source_points,
                          const Isometry3& T_target_source_guess,
                          const RegistrationSettings& settings);
