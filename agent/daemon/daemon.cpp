@@ -35,7 +35,10 @@ Daemon::Daemon(AgentConfig config)
     : config_(std::move(config)),
       incarnation_(std::random_device{}() ^
                    static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count())),
-      started_(std::chrono::steady_clock::now()) {
+      started_(std::chrono::steady_clock::now()),
+      unix_started_s_(std::chrono::duration<double>(
+                          std::chrono::system_clock::now().time_since_epoch())
+                          .count()) {
   std::error_code error;
   std::filesystem::create_directories(config_.output.dir, error);
   if (error) {
@@ -181,7 +184,12 @@ void Daemon::writeOutputs() const {
   stats["peers"] = peers_.alive();
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : peers_.history()) {
-    events.push_back({{"peer", e.peer}, {"change", toString(e.change)}, {"wall_s", e.wall_s}});
+    // unix_s lets a test relate the event to what it did (a kill) on its own clock.
+    const double unix_s = unix_started_s_ + e.wall_s;
+    events.push_back({{"peer", e.peer},
+                      {"change", toString(e.change)},
+                      {"wall_s", e.wall_s},
+                      {"unix_s", unix_s}});
   }
   stats["peer_events"] = events;
   nlohmann::json topics = nlohmann::json::object();

@@ -37,6 +37,7 @@ class Daemon {
   AgentConfig config_;
   std::uint64_t incarnation_;
   std::chrono::steady_clock::time_point started_;
+  double unix_started_s_;
   EventQueue<Event> queue_;
   std::unique_ptr<Transport> transport_;
   PeerTable peers_;

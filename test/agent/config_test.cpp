@@ -1,0 +1,114 @@
+// Config parsing: defaults, file and override precedence, and a clear message per bad key.
+#include "agent/daemon/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace sgraphs::agent {
+namespace {
+
+AgentConfig mustLoad(const std::vector<std::string>& docs, const std::vector<std::string>& sets = {}) {
+  auto result = loadConfigFromText(docs, sets);
+  EXPECT_TRUE(result.config.has_value()) << result.error;
+  return result.config.value_or(AgentConfig{});
+}
+
+std::string mustFail(const std::vector<std::string>& docs, const std::vector<std::string>& sets = {}) {
+  auto result = loadConfigFromText(docs, sets);
+  EXPECT_FALSE(result.config.has_value());
+  return result.error;
+}
+
+TEST(Config, DefaultsFileMatchesStructDefaults) {
+  // configs/agent.yaml lists every key; it must agree with the defaults written in code.
+  const AgentConfig from_file = mustLoad({});
+  const AgentConfig in_code;
+  EXPECT_EQ(from_file.agent.name, in_code.agent.name);
+  EXPECT_EQ(from_file.agent.linger_s, in_code.agent.linger_s);
+  EXPECT_EQ(from_file.agent.status_period_s, in_code.agent.status_period_s);
+  EXPECT_EQ(from_file.input.type, in_code.input.type);
+  EXPECT_EQ(from_file.input.scenario, in_code.input.scenario);
+  EXPECT_EQ(from_file.input.rate, in_code.input.rate);
+  EXPECT_EQ(from_file.dds.domain_id, in_code.dds.domain_id);
+  EXPECT_EQ(from_file.dds.shared_memory, in_code.dds.shared_memory);
+  EXPECT_EQ(from_file.dds.multicast, in_code.dds.multicast);
+  EXPECT_EQ(from_file.dds.interfaces, in_code.dds.interfaces);
+  EXPECT_EQ(from_file.dds.liveliness_lease_s, in_code.dds.liveliness_lease_s);
+  EXPECT_EQ(from_file.dds.bulk_bytes_per_s, in_code.dds.bulk_bytes_per_s);
+  EXPECT_EQ(from_file.dds.max_instances, in_code.dds.max_instances);
+  EXPECT_EQ(from_file.limits.max_geometry_points, in_code.limits.max_geometry_points);
+  EXPECT_EQ(from_file.output.dir, in_code.output.dir);
+  EXPECT_EQ(from_file.log.level, in_code.log.level);
+  EXPECT_EQ(from_file.synthetic.rooms, in_code.synthetic.rooms);
+  // The default keeps DDS on loopback: nothing leaves the host unless configured.
+  EXPECT_EQ(from_file.dds.interfaces, std::vector<std::string>{"127.0.0.1"});
+}
+
+TEST(Config, FileThenOverridesTakePrecedence) {
+  const AgentConfig c = mustLoad({"agent: {name: alpha}\ndds: {domain_id: 5, shared_memory: false}\n"},
+                                 {"dds.domain_id=9", "dds.initial_peers=[198.18.0.2, 198.18.0.3]"});
+  EXPECT_EQ(c.agent.name, "alpha");
+  EXPECT_EQ(c.dds.domain_id, 9);
+  EXPECT_FALSE(c.dds.shared_memory);
+  EXPECT_EQ(c.dds.initial_peers, (std::vector<std::string>{"198.18.0.2", "198.18.0.3"}));
+  EXPECT_TRUE(c.dds.multicast);  // untouched keys keep their defaults
+}
+
+TEST(Config, LaterDocumentsOverrideEarlierOnes) {
+  const AgentConfig c = mustLoad({"input: {rate: 4}", "input: {rate: 0}"});
+  EXPECT_EQ(c.input.rate, 0.0);
+}
+
+TEST(Config, UnknownKeyInFileIsNamed) {
+  EXPECT_EQ(mustFail({"dds:\n  domian_id: 3\n"}), "document 1: unknown key 'dds.domian_id'");
+}
+
+TEST(Config, UnknownKeyInOverrideIsNamed) {
+  EXPECT_EQ(mustFail({}, {"agent.nmae=x"}), "--set: unknown key 'agent.nmae'");
+}
+
+TEST(Config, WrongTypeIsNamed) {
+  EXPECT_EQ(mustFail({"dds: {domain_id: seven}"}),
+            "document 1: dds.domain_id: expected an integer, got 'seven'");
+  EXPECT_EQ(mustFail({}, {"dds.shared_memory=maybe"}),
+            "--set dds.shared_memory: expected a boolean, got 'maybe'");
+  EXPECT_EQ(mustFail({"dds: {interfaces: 127.0.0.1}"}),
+            "document 1: dds.interfaces: expected a list of strings");
+  EXPECT_EQ(mustFail({"input: {seed: -3}"}),
+            "document 1: input.seed: expected a non-negative integer, got '-3'");
+  EXPECT_EQ(mustFail({"agent: 3"}), "document 1: unknown key 'agent'");
+}
+
+TEST(Config, BadValuesAreNamed) {
+  EXPECT_EQ(mustFail({}, {"dds.domain_id=300"}), "dds.domain_id: must be in 0..232");
+  EXPECT_EQ(mustFail({}, {"input.type=rosbag"}), "input.type: must be none, sim or dataset");
+  EXPECT_EQ(mustFail({}, {"input.type=dataset"}), "input.path: required when input.type is dataset");
+  EXPECT_EQ(mustFail({}, {"input.rate=-1"}), "input.rate: must be >= 0 (0 = as fast as possible)");
+  EXPECT_EQ(mustFail({}, {"dds.multicast=false"}),
+            "dds.initial_peers: required when dds.multicast is false (no way to find peers)");
+  EXPECT_EQ(mustFail({}, {"log.level=loud"}),
+            "log.level: must be trace, debug, info, warn, error or off");
+}
+
+TEST(Config, MalformedInputIsAnError) {
+  EXPECT_NE(mustFail({"dds: [unclosed"}).find("YAML error at line 1"), std::string::npos);
+  EXPECT_EQ(mustFail({}, {"dds.domain_id"}), "--set dds.domain_id: expected key=value");
+  EXPECT_EQ(mustFail({"- a\n- b\n"}), "document 1: expected a mapping of config keys");
+}
+
+TEST(Config, MissingFileIsNamed) {
+  const auto result = loadConfig("/nonexistent/agent.yaml", {});
+  EXPECT_FALSE(result.config);
+  EXPECT_EQ(result.error, "/nonexistent/agent.yaml: cannot open config file");
+}
+
+TEST(Config, ShippedConfigsLoad) {
+  for (const char* name : {"agent.yaml"}) {
+    const auto result = loadConfig(std::string(SGRAPHS_SOURCE_DIR) + "/configs/" + name, {});
+    EXPECT_TRUE(result.config) << name << ": " << result.error;
+  }
+}
+
+}  // namespace
+}  // namespace sgraphs::agent
