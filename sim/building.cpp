@@ -52,7 +52,7 @@ WallFace makeFace(const SpaceSpec& sp, Side s) {
   const Eigen::Vector2d n2 = Eigen::Vector2d::Zero() - outward(s);  // no -0 in files
   f.plane_world.n = Vector3(n2.x(), n2.y(), 0.0);
   const double line = faceLine(sp, s);
-  f.plane_world.d = alongX(s) ? -n2.y() * line : -n2.x() * line;
+  f.plane_world.d = (alongX(s) ? -n2.y() * line : -n2.x() * line) + 0.0;
   return f;
 }
 

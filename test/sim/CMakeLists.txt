@@ -1,0 +1,9 @@
+sgraphs_add_test(sim_test
+  SOURCES raycast_test.cpp lidar_test.cpp ground_truth_test.cpp odometry_test.cpp
+          scenario_test.cpp dataset_test.cpp
+  LIBS sgraphs_sim
+  LABELS unit)
+# The CLI tests run the real executable.
+if(TARGET sgraphs-sim)
+  add_dependencies(sim_test sgraphs-sim)
+endif()
