@@ -1,0 +1,77 @@
+// Configuration of the Graph Broker, one struct with defaults and units (parsed from the
+// agent YAML by the daemon, built in code by tests).
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "common/descriptor/scan_context.hpp"
+#include "common/registration/vgicp.hpp"
+
+namespace sgraphs::broker {
+
+// Room-to-room VGICP, coarse to fine: the coarse pass widens the basin around the descriptor's
+// yaw guess, the fine pass gives the estimate, its Hessian and the inlier figures.
+struct RoomRegistrationConfig {
+  RegistrationSettings coarse = [] {
+    RegistrationSettings s;
+    s.downsampling_resolution_m = 0.1;
+    s.voxel_resolution_m = 0.6;
+    s.voxel_search = VoxelSearch::kDirect7;
+    s.max_iterations = 30;
+    return s;
+  }();
+  RegistrationSettings fine = [] {
+    RegistrationSettings s;
+    s.downsampling_resolution_m = 0.1;
+    s.voxel_resolution_m = 0.25;
+    s.voxel_search = VoxelSearch::kDirect7;
+    s.max_correspondence_distance_m = 0.2;  // inliers: within 20 cm of a target voxel mean
+    s.max_iterations = 30;
+    return s;
+  }();
+};
+
+struct BrokerConfig {
+  std::string self_agent;  // our agent name; samples from it are ignored
+
+  // Descriptor (DESIGN §6).
+  ScanContextConfig descriptor;          // grid, radius fitted to rooms
+  double descriptor_threshold = 0.15;    // accept SC distance below this
+  int candidates_per_room = 5;           // ring-key neighbours examined per peer room
+  double max_size_difference_m = 1.0;    // room extents (sorted) must agree within this (m)
+  double square_tolerance_m = 0.6;       // |size_x - size_y| below this: try +-90 deg too (m)
+
+  // Geometry exchange.
+  double geometry_voxel_m = 0.1;            // voxel of the room keyframe that is sent (m)
+  double geometry_resolution_m = 0.01;      // quantisation step of the sent points (m)
+  std::size_t max_geometry_bytes = 512 * 1024;  // larger RoomGeometry samples are rejected
+  double geometry_retry_s = 5.0;            // re-request if no answer after this (s)
+  int max_geometry_requests = 3;            // per peer room revision
+
+  // Match validation (paper §III-C).
+  RoomRegistrationConfig registration;
+  double max_fitness = 0.5;               // d_t: mean Mahalanobis term of the fine VGICP
+  double min_inlier_ratio = 0.6;          // peer points within 20 cm of own geometry
+  double max_centre_offset_m = 1.5;       // |t| of T_selfroom_peerroom: centres estimated by
+                                          // both agents cannot be farther apart (m)
+  double max_tilt_deg = 5.0;              // roll/pitch of T_selfroom_peerroom (gravity, deg)
+  double min_translation_eigen_ratio = 0.02;  // min/max eigenvalue of H's translation block:
+                                              // below, the match slides (a bare corridor)
+  // Within one pair, a yaw hypothesis wins outright when the runner-up leaves at least
+  // this many times more points without correspondence, and at least the gap more. The
+  // asymmetric part of a room (door, clutter) is a few percent of its points, so the ratio
+  // of outlier fractions tells a half turn apart where the inlier ratios differ little.
+  double yaw_clear_winner_outlier_factor = 2.0;
+  double yaw_clear_winner_gap = 0.02;
+
+  // Consistency between matches (PCM-like).
+  double consistency_translation_m = 0.3;  // two T_self_peer agree within this (m) ...
+  double consistency_rotation_deg = 3.0;   // ... and this (deg)
+  double distinct_factor = 3.0;            // hypotheses farther than factor x tolerance compete
+  int min_support = 1;                     // room matches needed to accept
+  double runner_up_ratio = 0.5;            // accept only if a competing hypothesis has support
+                                           // < ratio x the best's (1 vs 1, 3 vs 2: refused)
+};
+
+}  // namespace sgraphs::broker

@@ -1,0 +1,421 @@
+#include "broker/graph_broker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "broker/room_geometry.hpp"
+#include "common/descriptor/scan_context_codec.hpp"
+#include "common/registration/voxel_grid.hpp"
+
+namespace sgraphs::broker {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+double percentile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
+}
+
+// Interior extent along the map axes from the room keyframe (2nd-98th percentiles, so stray
+// returns through doorways do not inflate it).
+Eigen::Vector2d extentOf(const PointCloud& points_room) {
+  std::vector<double> xs, ys;
+  for (const auto& p : points_room) {
+    xs.push_back(p.x());
+    ys.push_back(p.y());
+  }
+  if (xs.empty()) return Eigen::Vector2d::Zero();
+  return {percentile(xs, 0.98) - percentile(xs, 0.02), percentile(ys, 0.98) - percentile(ys, 0.02)};
+}
+
+bool isRigid(const Isometry3& T) {
+  if (!T.matrix().allFinite()) return false;
+  const Matrix3 R = T.linear();
+  return (R.transpose() * R - Matrix3::Identity()).norm() < 1e-3 && R.determinant() > 0.0;
+}
+
+bool sizesCompatible(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double tolerance_m) {
+  const double a_small = a.minCoeff(), a_large = a.maxCoeff();
+  const double b_small = b.minCoeff(), b_large = b.maxCoeff();
+  return std::abs(a_small - b_small) <= tolerance_m && std::abs(a_large - b_large) <= tolerance_m;
+}
+
+ConsistencyConfig consistencyOf(const BrokerConfig& c) {
+  return {c.consistency_translation_m, c.consistency_rotation_deg * kDegToRad, c.distinct_factor,
+          c.min_support, c.runner_up_ratio};
+}
+
+ScanContextLimits limitsOf(const BrokerConfig& c) {
+  ScanContextLimits limits;
+  limits.rings = c.descriptor.rings;
+  limits.sectors = c.descriptor.sectors;
+  return limits;
+}
+
+}  // namespace
+
+GraphBroker::GraphBroker(BrokerConfig config) : config_(std::move(config)) {}
+
+// --- own rooms -------------------------------------------------------------------------------
+
+bool GraphBroker::setOwnRoom(const OwnRoom& room) {
+  if (room.points_room.empty() || !isRigid(room.T_map_room)) return false;
+  OwnEntry entry;
+  entry.room = room;
+  entry.room.points_room = voxelDownsample(room.points_room, config_.geometry_voxel_m);
+  if (entry.room.size_m.isZero()) entry.room.size_m = extentOf(entry.room.points_room);
+  entry.descriptor = ScanContext::fromPoints(entry.room.points_room, config_.descriptor);
+  entry.compact = encodeScanContext(entry.descriptor);
+  entry.geometry = encodeRoomCloud(entry.room.points_room, config_.geometry_resolution_m);
+  entry.target = prepareRoomTarget(entry.room.points_room, config_.registration);
+  own_[room.room_id] = std::move(entry);
+  own_index_dirty_ = true;
+
+  // Everything that involved the old revision is re-examined.
+  for (auto& [name, peer] : peers_) {
+    for (auto it = peer.candidates.begin(); it != peer.candidates.end();) {
+      it = it->first.self_room == room.room_id ? peer.candidates.erase(it) : std::next(it);
+    }
+    for (auto it = peer.examined.begin(); it != peer.examined.end();) {
+      it = it->first.self_room == room.room_id ? peer.examined.erase(it) : std::next(it);
+    }
+    const auto before = peer.hypotheses.size();
+    peer.hypotheses.erase(std::remove_if(peer.hypotheses.begin(), peer.hypotheses.end(),
+                                         [&](const MatchHypothesis& h) {
+                                           return h.rooms.self_room == room.room_id;
+                                         }),
+                          peer.hypotheses.end());
+    peer.hypotheses_changed |= before != peer.hypotheses.size();
+    for (auto& [id, peer_room] : peer.rooms) peer_room.needs_search = true;
+  }
+  return true;
+}
+
+std::optional<PeerRoomDescriptor> GraphBroker::ownDescriptor(RoomId room_id) const {
+  const auto it = own_.find(room_id);
+  if (it == own_.end()) return std::nullopt;
+  const OwnEntry& e = it->second;
+  PeerRoomDescriptor d;
+  d.agent = config_.self_agent;
+  d.room_id = room_id;
+  d.revision = e.room.revision;
+  d.T_map_room = e.room.T_map_room;
+  d.descriptor = e.compact;
+  d.kind = e.room.kind;
+  d.size_m = e.room.size_m;
+  return d;
+}
+
+std::optional<RoomGeometry> GraphBroker::geometryFor(RoomId room_id) const {
+  const auto it = own_.find(room_id);
+  if (it == own_.end()) return std::nullopt;
+  return RoomGeometry{config_.self_agent, room_id, it->second.room.revision, it->second.geometry};
+}
+
+// --- peers' samples --------------------------------------------------------------------------
+
+bool GraphBroker::dropSample(const std::string& reason) {
+  ++counters_[reason];
+  return false;
+}
+
+bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
+  if (d.agent.empty()) return dropSample("descriptor_agent");
+  if (d.agent == config_.self_agent) return dropSample("descriptor_own_agent");
+  if (d.kind != RoomKind::kTwoWall && d.kind != RoomKind::kFourWall) {
+    return dropSample("descriptor_kind");
+  }
+  if (!isRigid(d.T_map_room) || !std::isfinite(d.stamp_s)) return dropSample("descriptor_pose");
+  if (!d.size_m.allFinite() || (d.size_m.array() < 0.0).any() || d.size_m.maxCoeff() > 200.0) {
+    return dropSample("descriptor_room_size");
+  }
+  ScanContextDecode decoded = decodeScanContext(d.descriptor, limitsOf(config_));
+  if (!decoded.ok) return dropSample(decoded.reason);
+
+  Peer& peer = peers_[d.agent];
+  const auto it = peer.rooms.find(d.room_id);
+  if (it != peer.rooms.end()) {
+    if (d.revision < it->second.descriptor.revision) return dropSample("descriptor_stale");
+    if (d.revision == it->second.descriptor.revision) return true;  // re-delivery
+    forgetPeerRoom(peer, d.room_id);
+  }
+  ++stats_.descriptors_received;
+  PeerRoom& room = peer.rooms[d.room_id];
+  room.descriptor = d;
+  room.sc = std::move(decoded.descriptor);
+  return true;
+}
+
+void GraphBroker::forgetPeerRoom(Peer& peer, RoomId peer_room) {
+  for (auto it = peer.candidates.begin(); it != peer.candidates.end();) {
+    it = it->first.peer_room == peer_room ? peer.candidates.erase(it) : std::next(it);
+  }
+  for (auto it = peer.examined.begin(); it != peer.examined.end();) {
+    it = it->first.peer_room == peer_room ? peer.examined.erase(it) : std::next(it);
+  }
+  const auto before = peer.hypotheses.size();
+  peer.hypotheses.erase(
+      std::remove_if(peer.hypotheses.begin(), peer.hypotheses.end(),
+                     [&](const MatchHypothesis& h) { return h.rooms.peer_room == peer_room; }),
+      peer.hypotheses.end());
+  peer.hypotheses_changed |= before != peer.hypotheses.size();
+  peer.rooms.erase(peer_room);
+}
+
+bool GraphBroker::onPeerGeometry(const RoomGeometry& g) {
+  const auto peer_it = peers_.find(g.owner);
+  if (peer_it == peers_.end()) return dropSample("geometry_unknown_room");
+  const auto room_it = peer_it->second.rooms.find(g.room_id);
+  if (room_it == peer_it->second.rooms.end()) return dropSample("geometry_unknown_room");
+  PeerRoom& room = room_it->second;
+  if (room.requests_sent == 0) return dropSample("geometry_unsolicited");
+  if (g.revision < room.descriptor.revision) return dropSample("geometry_stale");
+  if (room.has_geometry) return true;  // answer to a retried request
+  RoomCloudDecode decoded = decodeRoomCloud(g.geometry, config_.max_geometry_bytes);
+  if (!decoded.ok) return dropSample(decoded.reason);
+  room.source = prepareRoomSource(decoded.points_room, config_.registration);
+  room.has_geometry = true;
+  ++stats_.geometry_received;
+  return true;
+}
+
+std::optional<RoomGeometry> GraphBroker::onGeometryRequest(const GeometryRequest& request) {
+  if (request.owner != config_.self_agent) return std::nullopt;  // for another agent
+  std::optional<RoomGeometry> answer = geometryFor(request.room_id);
+  if (!answer) {
+    dropSample("request_unknown_room");
+    return std::nullopt;
+  }
+  ++stats_.geometry_served;
+  return answer;
+}
+
+// --- one round -------------------------------------------------------------------------------
+
+BrokerOutput GraphBroker::step(double now_s) {
+  BrokerOutput out;
+  findCandidates(out);
+  requestGeometry(now_s, out);
+  validateCandidates(out);
+  updateAlignments(now_s, out);
+  return out;
+}
+
+void GraphBroker::rebuildIndex() {
+  std::vector<Eigen::VectorXd> keys;
+  own_index_ids_.clear();
+  for (const auto& [id, entry] : own_) {
+    keys.push_back(entry.descriptor.ringKey());
+    own_index_ids_.push_back(id);
+  }
+  own_index_.build(std::move(keys));
+  own_index_dirty_ = false;
+}
+
+void GraphBroker::findCandidates(BrokerOutput& out) {
+  if (own_index_dirty_) rebuildIndex();
+  if (own_index_.size() == 0) return;
+  const auto k = static_cast<std::size_t>(std::max(config_.candidates_per_room, 1));
+  for (auto& [name, peer] : peers_) {
+    for (auto& [peer_room_id, peer_room] : peer.rooms) {
+      if (!peer_room.needs_search) continue;
+      peer_room.needs_search = false;
+      for (const std::size_t index : own_index_.nearest(peer_room.sc.ringKey(), k)) {
+        examinePair(name, peer, peer_room, own_.at(own_index_ids_[index]), out);
+      }
+    }
+  }
+}
+
+void GraphBroker::examinePair(const std::string& peer_name, Peer& peer, const PeerRoom& peer_room,
+                              const OwnEntry& own, BrokerOutput& out) {
+  const RoomPair pair{own.room.room_id, peer_room.descriptor.room_id};
+  if (peer.examined.count(pair) != 0) return;
+  peer.examined[pair] = true;
+  RejectedCandidate rejection{peer_name, pair.self_room, pair.peer_room, "", {}};
+  if (own.room.kind != peer_room.descriptor.kind) {
+    rejection.reason = "room_kind";
+    reject(out, rejection);
+    return;
+  }
+  if (!sizesCompatible(own.room.size_m, peer_room.descriptor.size_m,
+                       config_.max_size_difference_m)) {
+    rejection.reason = "room_size";
+    rejection.values = {{"self_size_x_m", own.room.size_m.x()},
+                        {"self_size_y_m", own.room.size_m.y()},
+                        {"peer_size_x_m", peer_room.descriptor.size_m.x()},
+                        {"peer_size_y_m", peer_room.descriptor.size_m.y()}};
+    reject(out, rejection);
+    return;
+  }
+  const ScanContextMatch match = distance(own.descriptor, peer_room.sc);
+  if (match.distance > config_.descriptor_threshold) {
+    rejection.reason = "descriptor_distance";
+    rejection.values = {{"descriptor_distance", match.distance}};
+    reject(out, rejection);
+    return;
+  }
+  peer.candidates[pair] = Candidate{match, false};
+  ++stats_.candidates;
+}
+
+void GraphBroker::requestGeometry(double now_s, BrokerOutput& out) {
+  for (auto& [name, peer] : peers_) {
+    for (const auto& [pair, candidate] : peer.candidates) {
+      if (candidate.validated) continue;
+      PeerRoom& room = peer.rooms.at(pair.peer_room);
+      if (room.has_geometry || room.requests_sent >= config_.max_geometry_requests) continue;
+      if (room.requests_sent > 0 && now_s - room.last_request_s < config_.geometry_retry_s) {
+        continue;
+      }
+      out.geometry_requests.push_back(
+          {config_.self_agent, name, pair.peer_room, room.descriptor.revision});
+      ++room.requests_sent;
+      room.last_request_s = now_s;
+      ++stats_.geometry_requests_sent;
+    }
+  }
+}
+
+void GraphBroker::validateCandidates(BrokerOutput& out) {
+  for (auto& [name, peer] : peers_) {
+    for (auto& [pair, candidate] : peer.candidates) {
+      if (candidate.validated || !peer.rooms.at(pair.peer_room).has_geometry) continue;
+      validatePair(name, peer, pair, candidate, out);
+    }
+  }
+}
+
+void GraphBroker::validatePair(const std::string& peer_name, Peer& peer, const RoomPair& pair,
+                               Candidate& candidate, BrokerOutput& out) {
+  candidate.validated = true;
+  const OwnEntry& own = own_.at(pair.self_room);
+  const PeerRoom& room = peer.rooms.at(pair.peer_room);
+  const auto yaws = yawHypotheses(candidate.match.yaw_rad, own.room.kind, own.room.size_m, config_);
+
+  std::vector<RoomRegistration> passed;
+  for (const double yaw : yaws) {
+    RoomRegistration reg = registerRooms(own.target, room.source, yaw, config_);
+    ++stats_.room_registrations;
+    const auto values = std::vector<std::pair<std::string, double>>{
+        {"descriptor_distance", candidate.match.distance},
+        {"yaw_guess_deg", yaw / kDegToRad},
+        {"fitness", reg.result.fitness},
+        {"inlier_ratio", reg.result.inlier_ratio},
+        {"translation_eigen_ratio", reg.translation_eigen_ratio}};
+    if (!reg.passed) {
+      reject(out, {peer_name, pair.self_room, pair.peer_room, reg.reason, values});
+      continue;
+    }
+    // Two guesses that converged to the same transform are one hypothesis.
+    const auto same = std::find_if(passed.begin(), passed.end(), [&](const RoomRegistration& p) {
+      return transformsAgree(p.result.T_target_source, reg.result.T_target_source,
+                             config_.consistency_translation_m,
+                             config_.consistency_rotation_deg * kDegToRad);
+    });
+    if (same == passed.end()) {
+      passed.push_back(std::move(reg));
+    } else if (reg.result.inlier_ratio > same->result.inlier_ratio) {
+      *same = std::move(reg);
+    }
+  }
+  std::sort(passed.begin(), passed.end(), [](const RoomRegistration& a, const RoomRegistration& b) {
+    return a.result.inlier_ratio > b.result.inlier_ratio;
+  });
+  // A clear winner among the yaws of one pair stands alone; otherwise all stay, and compete
+  // in the consistency stage (where they refuse each other).
+  const auto clearWinner = [&] {
+    const double best = passed[0].result.inlier_ratio, second = passed[1].result.inlier_ratio;
+    return best - second >= config_.yaw_clear_winner_gap &&
+           1.0 - second >= config_.yaw_clear_winner_outlier_factor * (1.0 - best);
+  };
+  if (passed.size() > 1 && clearWinner()) {
+    for (std::size_t i = 1; i < passed.size(); ++i) {
+      reject(out, {peer_name, pair.self_room, pair.peer_room, "yaw_runner_up",
+                   {{"inlier_ratio", passed[i].result.inlier_ratio},
+                    {"winner_inlier_ratio", passed[0].result.inlier_ratio}}});
+    }
+    passed.resize(1);
+  }
+  for (const RoomRegistration& reg : passed) {
+    MatchHypothesis h;
+    h.rooms = pair;
+    h.yaw_guess_rad = reg.yaw_guess_rad;
+    h.T_self_peer =
+        own.room.T_map_room * reg.result.T_target_source * room.descriptor.T_map_room.inverse();
+    h.information = informationOfAlignment(reg.result.H, room.descriptor.T_map_room);
+    h.descriptor_distance = candidate.match.distance;
+    h.fitness = reg.result.fitness;
+    h.inlier_ratio = reg.result.inlier_ratio;
+    peer.hypotheses.push_back(h);
+    peer.hypotheses_changed = true;
+    ++stats_.hypotheses;
+  }
+}
+
+void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
+  const ConsistencyConfig consistency = consistencyOf(config_);
+  for (auto& [name, peer] : peers_) {
+    if (!peer.hypotheses_changed) continue;
+    peer.hypotheses_changed = false;
+    const Selection selection = selectConsistentSet(peer.hypotheses, consistency);
+    if (!selection.accepted) {
+      for (const std::size_t m : selection.members) {
+        const MatchHypothesis& h = peer.hypotheses[m];
+        reject(out, {name, h.rooms.self_room, h.rooms.peer_room, selection.reason,
+                     {{"support", static_cast<double>(selection.support)},
+                      {"runner_up_support", static_cast<double>(selection.runner_up_support)}}});
+      }
+      continue;
+    }
+    const FusedEstimate fused = fuseHypotheses(peer.hypotheses, selection.members);
+    std::vector<RoomPair> rooms;
+    for (const std::size_t m : selection.members) rooms.push_back(peer.hypotheses[m].rooms);
+    std::sort(rooms.begin(), rooms.end());
+    if (peer.alignment) {
+      if (!transformsAgree(peer.alignment->T_self_peer, fused.T_self_peer,
+                           config_.consistency_translation_m,
+                           config_.consistency_rotation_deg * kDegToRad)) {
+        ++stats_.alignment_conflicts;  // keep the published one; never jump to another
+        continue;
+      }
+      if (peer.alignment->rooms == rooms) continue;  // nothing new to publish
+    }
+    Alignment alignment;
+    alignment.self = config_.self_agent;
+    alignment.peer = name;
+    alignment.T_self_peer = fused.T_self_peer;
+    alignment.covariance = fused.covariance;
+    alignment.rooms = rooms;
+    alignment.score = fused.score;
+    alignment.stamp_s = now_s;
+    alignment.revision = peer.alignment ? peer.alignment->revision + 1 : 1;
+    peer.alignment = alignment;
+    out.alignments.push_back(alignment);
+    ++stats_.alignments_published;
+  }
+}
+
+void GraphBroker::reject(BrokerOutput& out, RejectedCandidate candidate) {
+  out.rejected.push_back(candidate);
+  rejected_.push_back(std::move(candidate));
+}
+
+std::optional<Alignment> GraphBroker::alignment(const std::string& peer) const {
+  const auto it = peers_.find(peer);
+  if (it == peers_.end()) return std::nullopt;
+  return it->second.alignment;
+}
+
+}  // namespace sgraphs::broker
+
+namespace sgraphs::broker {
+
+std::vector<MatchHypothesis> GraphBroker::hypotheses(const std::string& peer) const {
+  const auto it = peers_.find(peer);
+  return it == peers_.end() ? std::vector<MatchHypothesis>{} : it->second.hypotheses;
+}
+
+}  // namespace sgraphs::broker

@@ -1,0 +1,128 @@
+// The Graph Broker (paper §III-C): finds which rooms this agent shares with each peer from
+// their room descriptors, validates candidates with VGICP on geometry requested only for
+// them, and estimates T_self_peer from consistent room matches.
+//
+// Event driven and single threaded: the daemon's owner thread feeds samples in (on*),
+// calls step() and sends what it returns. Every input is validated; bad samples are dropped
+// and counted by reason, never thrown.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "broker/broker_config.hpp"
+#include "broker/hypothesis_selection.hpp"
+#include "broker/ring_key_index.hpp"
+#include "broker/room_match.hpp"
+#include "broker/types.hpp"
+#include "common/descriptor/scan_context.hpp"
+
+namespace sgraphs::broker {
+
+struct BrokerOutput {
+  std::vector<GeometryRequest> geometry_requests;  // to send (sgraphs/geometry_requests)
+  std::vector<Alignment> alignments;               // new or refined (sgraphs/alignments)
+  std::vector<RejectedCandidate> rejected;         // candidates rejected during this step
+};
+
+struct BrokerStats {
+  std::uint64_t descriptors_received = 0;
+  std::uint64_t candidates = 0;               // room pairs that passed the descriptor stage
+  std::uint64_t geometry_requests_sent = 0;
+  std::uint64_t geometry_received = 0;
+  std::uint64_t geometry_served = 0;
+  std::uint64_t room_registrations = 0;       // VGICP runs (one per yaw hypothesis)
+  std::uint64_t hypotheses = 0;               // room matches that passed validation
+  std::uint64_t alignments_published = 0;
+  std::uint64_t alignment_conflicts = 0;      // later evidence disagreeing with a published one
+};
+
+class GraphBroker {
+ public:
+  explicit GraphBroker(BrokerConfig config);
+
+  // Our rooms. Computes and stores the descriptor and the geometry; a new revision replaces
+  // the old one and re-examines it against every peer. False if the room keyframe is empty.
+  bool setOwnRoom(const OwnRoom& room);
+  std::optional<PeerRoomDescriptor> ownDescriptor(RoomId room_id) const;  // to publish
+  std::optional<RoomGeometry> geometryFor(RoomId room_id) const;
+
+  // Peers' samples. False when the sample was rejected (see counters()).
+  bool onPeerDescriptor(const PeerRoomDescriptor& descriptor);
+  bool onPeerGeometry(const RoomGeometry& geometry);
+  // A peer asks for one of our rooms: the answer to send, if the request is for us.
+  std::optional<RoomGeometry> onGeometryRequest(const GeometryRequest& request);
+
+  // One matching round at robot time now_s.
+  BrokerOutput step(double now_s);
+
+  std::optional<Alignment> alignment(const std::string& peer) const;
+  // Validated room matches with a peer (accepted into an alignment or not).
+  std::vector<MatchHypothesis> hypotheses(const std::string& peer) const;
+  const std::vector<RejectedCandidate>& rejected() const { return rejected_; }
+  // Rejected input samples per reason (descriptor_size, descriptor_non_finite,
+  // geometry_too_large, ...).
+  const std::map<std::string, std::uint64_t>& counters() const { return counters_; }
+  const BrokerStats& stats() const { return stats_; }
+  const BrokerConfig& config() const { return config_; }
+
+ private:
+  struct OwnEntry {
+    OwnRoom room;
+    ScanContext descriptor;
+    CompactScanContext compact;
+    CompactRoomCloud geometry;
+    RoomTarget target;
+  };
+  struct PeerRoom {
+    PeerRoomDescriptor descriptor;
+    ScanContext sc;
+    bool needs_search = true;  // not yet examined against our rooms
+    int requests_sent = 0;
+    double last_request_s = 0.0;
+    bool has_geometry = false;
+    PreparedCloud source;
+  };
+  struct Candidate {
+    ScanContextMatch match;
+    bool validated = false;
+  };
+  struct Peer {
+    std::map<RoomId, PeerRoom> rooms;
+    std::map<RoomPair, Candidate> candidates;  // passed the descriptor stage
+    std::map<RoomPair, bool> examined;         // pairs already looked at
+    std::vector<MatchHypothesis> hypotheses;   // validated room matches
+    bool hypotheses_changed = false;
+    std::optional<Alignment> alignment;
+  };
+
+  // The steps of one round, in the paper's order.
+  void findCandidates(BrokerOutput& out);                  // ring-key kd-tree + SC distance
+  void requestGeometry(double now_s, BrokerOutput& out);   // only for candidates
+  void validateCandidates(BrokerOutput& out);              // VGICP per yaw hypothesis
+  void updateAlignments(double now_s, BrokerOutput& out);  // consistency, fusion
+
+  void examinePair(const std::string& peer_name, Peer& peer, const PeerRoom& peer_room,
+                   const OwnEntry& own, BrokerOutput& out);
+  void validatePair(const std::string& peer_name, Peer& peer, const RoomPair& pair,
+                    Candidate& candidate, BrokerOutput& out);
+  void forgetPeerRoom(Peer& peer, RoomId peer_room);
+  void reject(BrokerOutput& out, RejectedCandidate candidate);
+  bool dropSample(const std::string& reason);
+  void rebuildIndex();
+
+  BrokerConfig config_;
+  std::map<RoomId, OwnEntry> own_;
+  RingKeyIndex own_index_;
+  std::vector<RoomId> own_index_ids_;
+  bool own_index_dirty_ = false;
+  std::map<std::string, Peer> peers_;
+  std::vector<RejectedCandidate> rejected_;
+  std::map<std::string, std::uint64_t> counters_;
+  BrokerStats stats_;
+};
+
+}  // namespace sgraphs::broker

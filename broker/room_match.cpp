@@ -1,0 +1,80 @@
+#include "broker/room_match.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+namespace sgraphs::broker {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+GaussianVoxelMap voxelMap(const PreparedCloud& cloud, double resolution_m) {
+  GaussianVoxelMap map(resolution_m);
+  map.insert(cloud.points, cloud.covariances);
+  return map;
+}
+
+}  // namespace
+
+PreparedCloud prepareRoomSource(const PointCloud& points_room,
+                                const RoomRegistrationConfig& config) {
+  return prepareCloud(points_room, config.fine);
+}
+
+RoomTarget prepareRoomTarget(const PointCloud& points_room, const RoomRegistrationConfig& config) {
+  const PreparedCloud cloud = prepareCloud(points_room, config.fine);
+  RoomTarget target{voxelMap(cloud, config.coarse.voxel_resolution_m),
+                    voxelMap(cloud, config.fine.voxel_resolution_m), cloud.points.size()};
+  return target;
+}
+
+std::vector<double> yawHypotheses(double descriptor_yaw_rad, RoomKind kind,
+                                  const Eigen::Vector2d& size_self_m, const BrokerConfig& config) {
+  std::vector<double> yaws{wrapAngle(descriptor_yaw_rad), wrapAngle(descriptor_yaw_rad + M_PI)};
+  const bool square = std::abs(size_self_m.x() - size_self_m.y()) < config.square_tolerance_m;
+  if (kind == RoomKind::kFourWall && square) {
+    yaws.push_back(wrapAngle(descriptor_yaw_rad + M_PI / 2));
+    yaws.push_back(wrapAngle(descriptor_yaw_rad - M_PI / 2));
+  }
+  return yaws;
+}
+
+RoomRegistration registerRooms(const RoomTarget& target, const PreparedCloud& source,
+                               double yaw_guess_rad, const BrokerConfig& config) {
+  RoomRegistration out;
+  out.yaw_guess_rad = yaw_guess_rad;
+  // Both room frames sit at their room's centre at floor height, axes along their maps: the
+  // guess is a pure yaw about the common origin.
+  const Isometry3 guess = makePose(0.0, 0.0, 0.0, yaw_guess_rad);
+  const RegistrationResult coarse = alignVGICP(target.coarse, source.points, source.covariances,
+                                               guess, config.registration.coarse);
+  out.result = alignVGICP(target.fine, source.points, source.covariances, coarse.T_target_source,
+                          config.registration.fine);
+  const RegistrationResult& r = out.result;
+
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(r.H.topLeftCorner<3, 3>());
+  const double max_eig = eig.eigenvalues().maxCoeff();
+  out.translation_eigen_ratio = max_eig > 0.0 ? eig.eigenvalues().minCoeff() / max_eig : 0.0;
+  const Vector3 z_peer_in_self = r.T_target_source.linear() * Vector3::UnitZ();
+  out.tilt_deg = std::acos(std::clamp(z_peer_in_self.z(), -1.0, 1.0)) / kDegToRad;
+
+  if (r.num_inliers == 0 || !r.T_target_source.matrix().allFinite()) {
+    out.reason = "vgicp_failed";
+  } else if (!(r.fitness <= config.max_fitness)) {
+    out.reason = "vgicp_fitness";
+  } else if (r.inlier_ratio < config.min_inlier_ratio) {
+    out.reason = "inlier_ratio";
+  } else if (r.T_target_source.translation().norm() > config.max_centre_offset_m) {
+    out.reason = "centre_offset";
+  } else if (out.tilt_deg > config.max_tilt_deg) {
+    out.reason = "tilt";
+  } else if (out.translation_eigen_ratio < config.min_translation_eigen_ratio) {
+    out.reason = "degenerate";
+  }
+  out.passed = out.reason.empty();
+  return out;
+}
+
+}  // namespace sgraphs::broker

@@ -1,0 +1,44 @@
+// Validation of one candidate room pair (paper §III-C): VGICP of the peer's room geometry
+// (source) onto ours (target) from each yaw hypothesis, checked against the thresholds.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "broker/broker_config.hpp"
+#include "broker/types.hpp"
+#include "common/registration/gaussian_voxel_map.hpp"
+#include "common/registration/vgicp.hpp"
+
+namespace sgraphs::broker {
+
+// Our room as a registration target: prepared once per room revision.
+struct RoomTarget {
+  GaussianVoxelMap coarse;
+  GaussianVoxelMap fine;
+  std::size_t num_points = 0;
+};
+RoomTarget prepareRoomTarget(const PointCloud& points_room, const RoomRegistrationConfig& config);
+
+// A peer's room as a registration source (points and per-point covariances).
+PreparedCloud prepareRoomSource(const PointCloud& points_room,
+                                const RoomRegistrationConfig& config);
+
+// Yaw guesses for R_selfroom_peerroom: the descriptor's, its half turn (a rectangle looks the
+// same both ways), and the quarter turns for a square-ish four-wall room.
+std::vector<double> yawHypotheses(double descriptor_yaw_rad, RoomKind kind,
+                                  const Eigen::Vector2d& size_self_m, const BrokerConfig& config);
+
+struct RoomRegistration {
+  double yaw_guess_rad = 0.0;
+  RegistrationResult result;       // fine pass; result.T_target_source = T_selfroom_peerroom
+  double translation_eigen_ratio = 0.0;  // min/max eigenvalue of H's translation block
+  double tilt_deg = 0.0;                 // roll/pitch left in the estimate
+  bool passed = false;
+  std::string reason;  // first threshold that failed (empty when passed)
+};
+
+RoomRegistration registerRooms(const RoomTarget& target, const PreparedCloud& source,
+                               double yaw_guess_rad, const BrokerConfig& config);
+
+}  // namespace sgraphs::broker

@@ -1,0 +1,203 @@
+// The broker on synthetic rooms with exact ground truth: two agents with unrelated map frames.
+#include "broker/graph_broker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "broker_scene.hpp"
+
+namespace sgraphs {
+namespace {
+
+using broker::BrokerConfig;
+using broker::GraphBroker;
+using broker::RoomId;
+
+BrokerConfig configFor(const std::string& self) {
+  BrokerConfig config;
+  config.self_agent = self;
+  return config;
+}
+
+void shareDescriptors(GraphBroker& from, GraphBroker& to, const std::vector<RoomId>& ids) {
+  for (const RoomId id : ids) {
+    const auto d = from.ownDescriptor(id);
+    ASSERT_TRUE(d.has_value());
+    EXPECT_TRUE(to.onPeerDescriptor(*d));
+  }
+}
+
+struct TwoAgents {
+  Isometry3 T_world_a = makePose(1.0, -2.0, 0.0, 0.4);
+  Isometry3 T_world_b = makePose(-3.0, 5.0, 0.0, -2.0);
+  GraphBroker a{configFor("a")};
+  GraphBroker b{configFor("b")};
+  Isometry3 T_a_b() const { return T_world_a.inverse() * T_world_b; }
+};
+
+test::PlacedRoom place(const test::RoomSpec& spec, double x, double y, double yaw) {
+  return {spec, makePose(x, y, 0.0, yaw)};
+}
+
+TEST(GraphBroker, OneSharedRoomAlignsTwoAgents) {
+  TwoAgents s;
+  std::mt19937 rng(7);
+  const auto shared = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
+  const std::vector<test::PlacedRoom> only_a = {place(test::officeRoom(4.0, 3.0), 8.0, 0.0, 0.0),
+                                                place(test::officeRoom(9.0, 6.0), -10.0, 2.0, 0.0)};
+  const std::vector<test::PlacedRoom> only_b = {place(test::officeRoom(10.0, 2.5), 0.0, 8.0, 0.0),
+                                                place(test::officeRoom(5.0, 5.0), 0.0, -8.0, 0.0)};
+  ASSERT_TRUE(s.a.setOwnRoom(test::ownRoomFor(shared, s.T_world_a, 1, test::centreError(rng, 0.05))));
+  ASSERT_TRUE(s.b.setOwnRoom(test::ownRoomFor(shared, s.T_world_b, 11, test::centreError(rng, 0.05))));
+  for (int i = 0; i < 2; ++i) {
+    s.a.setOwnRoom(test::ownRoomFor(only_a[i], s.T_world_a, 2 + i, test::centreError(rng, 0.05)));
+    s.b.setOwnRoom(test::ownRoomFor(only_b[i], s.T_world_b, 12 + i, test::centreError(rng, 0.05)));
+  }
+  shareDescriptors(s.a, s.b, {1, 2, 3});
+  shareDescriptors(s.b, s.a, {11, 12, 13});
+
+  std::vector<RoomId> requested;
+  test::exchange(s.a, s.b, 1.0, &requested);
+  // Geometry only for the candidate: the shared room.
+  EXPECT_EQ(requested, std::vector<RoomId>{11});
+
+  const auto a_b = s.a.alignment("b");
+  ASSERT_TRUE(a_b.has_value()) << test::describeRejections(s.a);
+  EXPECT_LT(test::translationError(a_b->T_self_peer, s.T_a_b()), 0.05);
+  EXPECT_LT(test::rotationErrorDeg(a_b->T_self_peer, s.T_a_b()), 1.0);
+  ASSERT_EQ(a_b->rooms.size(), 1u);
+  EXPECT_EQ(a_b->rooms[0].self_room, 1);
+  EXPECT_EQ(a_b->rooms[0].peer_room, 11);
+  EXPECT_TRUE(a_b->covariance.allFinite());
+
+  // And the other way round: b's estimate is the inverse.
+  const auto b_a = s.b.alignment("a");
+  ASSERT_TRUE(b_a.has_value());
+  EXPECT_LT(test::translationError(b_a->T_self_peer, s.T_a_b().inverse()), 0.05);
+  EXPECT_LT(test::rotationErrorDeg(b_a->T_self_peer, s.T_a_b().inverse()), 1.0);
+}
+
+TEST(GraphBroker, SecondSharedRoomRefinesTheAlignment) {
+  TwoAgents s;
+  std::mt19937 rng(3);
+  const auto first = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
+  const auto second = place(test::officeRoom(7.0, 3.5), 9.0, 1.0, M_PI / 2);
+  s.a.setOwnRoom(test::ownRoomFor(first, s.T_world_a, 1, test::centreError(rng, 0.05)));
+  s.b.setOwnRoom(test::ownRoomFor(first, s.T_world_b, 11, test::centreError(rng, 0.05)));
+  shareDescriptors(s.b, s.a, {11});
+  shareDescriptors(s.a, s.b, {1});
+  test::exchange(s.a, s.b, 1.0);
+  ASSERT_TRUE(s.a.alignment("b").has_value()) << test::describeRejections(s.a);
+  EXPECT_EQ(s.a.alignment("b")->revision, 1u);
+
+  s.a.setOwnRoom(test::ownRoomFor(second, s.T_world_a, 2, test::centreError(rng, 0.05)));
+  s.b.setOwnRoom(test::ownRoomFor(second, s.T_world_b, 12, test::centreError(rng, 0.05)));
+  shareDescriptors(s.b, s.a, {12});
+  test::exchange(s.a, s.b, 2.0);
+  const auto refined = s.a.alignment("b");
+  ASSERT_TRUE(refined.has_value());
+  EXPECT_EQ(refined->revision, 2u);
+  EXPECT_EQ(refined->rooms.size(), 2u);
+  EXPECT_LT(test::translationError(refined->T_self_peer, s.T_a_b()), 0.05);
+  EXPECT_LT(test::rotationErrorDeg(refined->T_self_peer, s.T_a_b()), 1.0);
+}
+
+// Three identical rooms in a row; a saw the first two, b the last two. Room pairs (1, 2),
+// (2, 3) and (1, 3)... all match; the true overlap (room 2) has support 1, the shifted
+// hypothesis a1-b2, a2-b3 has support 2. No alignment is better than the wrong one.
+TEST(GraphBroker, IdenticalRoomsInARowAreNeverAligned) {
+  TwoAgents s;
+  std::mt19937 rng(11);
+  const test::RoomSpec spec = test::officeRoom(6.0, 4.0);
+  const std::vector<test::PlacedRoom> row = {place(spec, 0.0, 0.0, 0.0), place(spec, 7.0, 0.0, 0.0),
+                                             place(spec, 14.0, 0.0, 0.0)};
+  s.a.setOwnRoom(test::ownRoomFor(row[0], s.T_world_a, 1, test::centreError(rng, 0.05)));
+  s.a.setOwnRoom(test::ownRoomFor(row[1], s.T_world_a, 2, test::centreError(rng, 0.05)));
+  s.b.setOwnRoom(test::ownRoomFor(row[1], s.T_world_b, 11, test::centreError(rng, 0.05)));
+  s.b.setOwnRoom(test::ownRoomFor(row[2], s.T_world_b, 12, test::centreError(rng, 0.05)));
+  shareDescriptors(s.a, s.b, {1, 2});
+  shareDescriptors(s.b, s.a, {11, 12});
+  test::exchange(s.a, s.b, 1.0);
+  EXPECT_FALSE(s.a.alignment("b").has_value());
+  EXPECT_FALSE(s.b.alignment("a").has_value());
+  const auto& rejected = s.a.rejected();
+  EXPECT_TRUE(std::any_of(rejected.begin(), rejected.end(),
+                          [](const auto& r) { return r.reason == "ambiguous"; }));
+  EXPECT_GE(s.a.stats().hypotheses, 3u);  // the matches were found, then refused
+}
+
+TEST(GraphBroker, BadSamplesAreRejectedAndCounted) {
+  TwoAgents s;
+  std::mt19937 rng(5);
+  const auto room = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
+  s.a.setOwnRoom(test::ownRoomFor(room, s.T_world_a, 1, Vector3::Zero()));
+  s.b.setOwnRoom(test::ownRoomFor(room, s.T_world_b, 11, Vector3::Zero()));
+  const broker::PeerRoomDescriptor good = *s.b.ownDescriptor(11);
+
+  auto wrong_size = good;
+  wrong_size.descriptor.cells.resize(100);
+  EXPECT_FALSE(s.a.onPeerDescriptor(wrong_size));
+  auto wrong_grid = good;
+  wrong_grid.descriptor.rings = 10;
+  wrong_grid.descriptor.cells.resize(600);
+  EXPECT_FALSE(s.a.onPeerDescriptor(wrong_grid));
+  auto nan_scale = good;
+  nan_scale.descriptor.scale_m = std::nanf("");
+  EXPECT_FALSE(s.a.onPeerDescriptor(nan_scale));
+  auto nan_pose = good;
+  nan_pose.T_map_room.translation().x() = NAN;
+  EXPECT_FALSE(s.a.onPeerDescriptor(nan_pose));
+  auto own = good;
+  own.agent = "a";
+  EXPECT_FALSE(s.a.onPeerDescriptor(own));
+  EXPECT_EQ(s.a.counters().at("descriptor_size"), 2u);
+  EXPECT_EQ(s.a.counters().at("descriptor_non_finite"), 1u);
+  EXPECT_EQ(s.a.counters().at("descriptor_pose"), 1u);
+  EXPECT_EQ(s.a.counters().at("descriptor_own_agent"), 1u);
+  EXPECT_EQ(s.a.stats().descriptors_received, 0u);
+
+  // Geometry nobody asked for, then geometry over the bound for a requested room.
+  EXPECT_FALSE(s.a.onPeerGeometry(*s.b.geometryFor(11)));
+  EXPECT_EQ(s.a.counters().at("geometry_unknown_room"), 1u);
+  ASSERT_TRUE(s.a.onPeerDescriptor(good));
+  EXPECT_FALSE(s.a.onPeerGeometry(*s.b.geometryFor(11)));
+  EXPECT_EQ(s.a.counters().at("geometry_unsolicited"), 1u);
+  const broker::BrokerOutput out = s.a.step(1.0);
+  ASSERT_EQ(out.geometry_requests.size(), 1u);
+  auto huge = *s.b.onGeometryRequest(out.geometry_requests[0]);
+  huge.geometry.xyz.resize(s.a.config().max_geometry_bytes, 0);
+  EXPECT_FALSE(s.a.onPeerGeometry(huge));
+  EXPECT_EQ(s.a.counters().at("geometry_too_large"), 1u);
+  auto ragged = *s.b.geometryFor(11);
+  ragged.geometry.xyz.pop_back();
+  EXPECT_FALSE(s.a.onPeerGeometry(ragged));
+  EXPECT_EQ(s.a.counters().at("geometry_size"), 1u);
+  EXPECT_FALSE(s.a.alignment("b").has_value());
+
+  // The good answer still goes through afterwards.
+  EXPECT_TRUE(s.a.onPeerGeometry(*s.b.geometryFor(11)));
+  s.a.step(2.0);
+  EXPECT_TRUE(s.a.alignment("b").has_value());
+
+  // Requests for rooms we do not have are counted, requests for others ignored.
+  EXPECT_FALSE(s.a.onGeometryRequest({"b", "a", 99, 1}).has_value());
+  EXPECT_EQ(s.a.counters().at("request_unknown_room"), 1u);
+  EXPECT_FALSE(s.a.onGeometryRequest({"b", "c", 1, 1}).has_value());
+}
+
+TEST(GraphBroker, GeometryRequestsAreRetriedThenGivenUp) {
+  TwoAgents s;
+  const auto room = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
+  s.a.setOwnRoom(test::ownRoomFor(room, s.T_world_a, 1, Vector3::Zero()));
+  s.b.setOwnRoom(test::ownRoomFor(room, s.T_world_b, 11, Vector3::Zero()));
+  s.a.onPeerDescriptor(*s.b.ownDescriptor(11));
+  int sent = 0;
+  for (double t = 0.0; t < 60.0; t += 1.0) sent += s.a.step(t).geometry_requests.size();
+  EXPECT_EQ(sent, s.a.config().max_geometry_requests);
+}
+
+}  // namespace
+}  // namespace sgraphs
