@@ -38,6 +38,26 @@ pcl::PointCloud<pcl::PointXYZ> toPcl(const PointCloud& points) {
 
 CloudWriteResult failure(const std::string& message) { return CloudWriteResult{false, message}; }
 
+// PCL 1.13's PCD reader crashes on a file without a valid header (seen with a text file
+// renamed .pcd), so the header is checked first: it must parse and declare x, y and z.
+bool pcdHeaderUsable(const std::string& path, std::string& error) {
+  pcl::PCLPointCloud2 header;
+  pcl::PCDReader reader;
+  if (reader.readHeader(path, header) < 0) {
+    error = "not a PCD file (bad header): " + path;
+    return false;
+  }
+  for (const char* axis : {"x", "y", "z"}) {
+    bool found = false;
+    for (const auto& field : header.fields) found = found || field.name == axis;
+    if (!found) {
+      error = std::string("PCD file has no '") + axis + "' field: " + path;
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 CloudReadResult readPointCloud(const std::string& path) {
@@ -56,6 +76,7 @@ CloudReadResult readPointCloud(const std::string& path) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   int status = -1;
   try {
+    if (ext == Extension::kPcd && !pcdHeaderUsable(path, result.error)) return result;
     status = ext == Extension::kPly ? pcl::io::loadPLYFile(path, cloud)
                                     : pcl::io::loadPCDFile(path, cloud);
   } catch (const std::exception& e) {

@@ -1,5 +1,7 @@
 #include "common/registration/gaussian_voxel_map.hpp"
 
+#include <algorithm>
+
 namespace sgraphs {
 
 GaussianVoxelMap::GaussianVoxelMap(double resolution_m)
@@ -43,10 +45,16 @@ bool GaussianVoxelMap::insert(const PointCloud& points, const std::vector<Matrix
   // Reserve for the worst case (one voxel per point), and size the table once: growth by
   // reallocation showed up as page faults dominating the build time. reserve() does not
   // touch the pages it does not use.
+  // Growth stays geometric, so that many small inserts remain linear overall.
   const std::size_t max_voxels = voxels_.size() + points.size();
-  voxels_.reserve(max_voxels);
-  voxel_keys_.reserve(max_voxels);
-  if (2 * max_voxels > slot_voxel_.size()) rehash(2 * max_voxels);
+  if (max_voxels > voxels_.capacity()) {
+    const std::size_t capacity = std::max(max_voxels, 2 * voxels_.capacity());
+    voxels_.reserve(capacity);
+    voxel_keys_.reserve(capacity);
+  }
+  if (2 * max_voxels > slot_voxel_.size()) {
+    rehash(std::max(2 * max_voxels, 2 * slot_voxel_.size()));
+  }
 
   // Voxels hold means between calls; turn them back into sums while accumulating, which
   // saves keeping a second set of accumulators per voxel.
