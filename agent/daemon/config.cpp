@@ -143,6 +143,10 @@ std::string check(const AgentConfig& c) {
     return "dds.initial_peers: required when dds.multicast is false (no way to find peers)";
   }
   if (c.agent.status_period_s <= 0.0) return "agent.status_period_s: must be > 0";
+  if (c.dds.liveliness_lease_s < 1.5 * c.agent.status_period_s) {
+    // Each status sample renews the lease: a shorter lease would drop live peers.
+    return "dds.liveliness_lease_s: must be at least 1.5 x agent.status_period_s";
+  }
   if (c.agent.stats_period_s <= 0.0) return "agent.stats_period_s: must be > 0";
   if (!kLevels.count(c.log.level)) return "log.level: must be trace, debug, info, warn, error or off";
   if (c.output.dir.empty()) return "output.dir: must not be empty";

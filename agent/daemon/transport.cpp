@@ -69,7 +69,9 @@ Transport::Transport(const dds::DdsConfig& config, const dds::ValidationLimits& 
         queue_.push(StatusReceived{std::move(s), handleText(info.publication_handle)});
       },
       [this](const fdds::LivelinessChangedStatus& status) {
-        if (status.not_alive_count_change > 0) {
+        spdlog::debug("liveliness changed: alive {} (+{}), not alive {} (+{}), writer {}", status.alive_count, status.alive_count_change, status.not_alive_count, status.not_alive_count_change, handleText(status.last_publication_handle));
+        // alive -1 covers both a writer that lost liveliness and one removed while alive.
+        if (status.alive_count_change < 0) {
           queue_.push(WriterLost{handleText(status.last_publication_handle)});
         }
       });

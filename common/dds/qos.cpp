@@ -24,10 +24,11 @@ void applyCommon(Qos& qos, TopicKind kind, const DdsConfig& config) {
   qos.resource_limits().max_samples_per_instance = qos.history().depth;
   qos.resource_limits().max_samples = instances * qos.history().depth;
   qos.resource_limits().allocated_samples = 64;
-  // Writers and readers of one agent must detect a silent peer: automatic liveliness with the
-  // configured lease (only meaningful on the status topic, harmless elsewhere).
+  // A silent peer must be noticed within the lease. Automatic liveliness in Fast DDS 2.9 only
+  // showed a killed peer when its participant lease ran out (seen: 8 s for a 2 s lease), so the
+  // status topic asserts liveliness manually: every status sample (1 Hz) renews it.
   if (kind == TopicKind::kStatus) {
-    qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
     qos.liveliness().lease_duration = eprosima::fastrtps::Duration_t(config.liveliness_lease_s);
   }
 }
@@ -37,9 +38,6 @@ void applyCommon(Qos& qos, TopicKind kind, const DdsConfig& config) {
 fdds::DataWriterQos writerQos(TopicKind kind, const DdsConfig& config) {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   applyCommon(qos, kind, config);
-  if (kind == TopicKind::kStatus) {
-    qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(config.liveliness_lease_s / 4.0);
-  }
   if (kind == TopicKind::kBulk) {
     qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
     qos.publish_mode().flow_controller_name = kBulkFlowController;

@@ -87,6 +87,8 @@ TEST(Config, BadValuesAreNamed) {
   EXPECT_EQ(mustFail({}, {"input.rate=-1"}), "input.rate: must be >= 0 (0 = as fast as possible)");
   EXPECT_EQ(mustFail({}, {"dds.multicast=false"}),
             "dds.initial_peers: required when dds.multicast is false (no way to find peers)");
+  EXPECT_EQ(mustFail({}, {"dds.liveliness_lease_s=1.2"}),
+            "dds.liveliness_lease_s: must be at least 1.5 x agent.status_period_s");
   EXPECT_EQ(mustFail({}, {"log.level=loud"}),
             "log.level: must be trace, debug, info, warn, error or off");
 }

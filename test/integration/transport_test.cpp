@@ -1,0 +1,219 @@
+// Real sgraphs-agent processes on loopback, each test on its own DDS domain (DESIGN §9).
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "test/support/agent_process.hpp"
+
+namespace sgraphs::test {
+namespace {
+
+using namespace std::chrono_literals;
+using Json = nlohmann::json;
+
+// A transport variant: the default (SHM + multicast discovery) or UDP unicast only.
+struct Variant {
+  const char* name;
+  int domain_base;
+  std::vector<std::string> sets;
+};
+
+const Variant kDefault{"shm_multicast", 60, {}};
+const Variant kUnicast{"udp_initial_peers", 70,
+                       {"dds.shared_memory=false", "dds.multicast=false",
+                        "dds.initial_peers=[127.0.0.1]"}};
+
+std::vector<std::string> settings(const Variant& v, int domain_offset,
+                                  std::vector<std::string> extra) {
+  std::vector<std::string> sets = v.sets;
+  sets.push_back("dds.domain_id=" + std::to_string(v.domain_base + domain_offset));
+  sets.push_back("agent.stats_period_s=0.2");
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  return sets;
+}
+
+std::vector<std::string> synthetic(int rooms, int planes) {
+  return {"synthetic.rooms=" + std::to_string(rooms), "synthetic.planes=" + std::to_string(planes)};
+}
+
+bool listsExactly(const AgentProcess& agent, std::set<std::string> expected) {
+  const auto peers = agent.peers();
+  return std::set<std::string>(peers.begin(), peers.end()) == expected;
+}
+
+// Keys 0..n-1 of `peer` under `topic` in the agent's received.json, each at revision 1.
+bool receivedAll(const AgentProcess& agent, const std::string& topic, const std::string& peer,
+                 int n) {
+  const auto received = agent.read("received.json");
+  if (!received || !(*received)[topic].contains(peer)) return n == 0;
+  const Json& keys = (*received)[topic][peer];
+  if (static_cast<int>(keys.size()) != n) return false;
+  for (int i = 0; i < n; ++i) {
+    const auto key = std::to_string(i);
+    if (!keys.contains(key) || keys[key] != 1) return false;
+  }
+  return true;
+}
+
+struct Published {
+  std::string name;
+  int rooms;
+  int planes;
+};
+
+bool receivedEverything(const AgentProcess& agent, const std::vector<Published>& from) {
+  for (const auto& p : from) {
+    if (p.name == agent.name()) continue;
+    if (!receivedAll(agent, "room_descriptors", p.name, p.rooms) ||
+        !receivedAll(agent, "room_vertices", p.name, p.rooms) ||
+        !receivedAll(agent, "plane_vertices", p.name, p.planes)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+class TransportTest : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(TransportTest, ThreeAgentsFindEachOtherAndALateJoinerGetsEverything) {
+  const Variant& v = GetParam();
+  const auto dir = testDir(std::string("peers-") + v.name);
+  const std::vector<Published> published{{"a", 3, 6}, {"b", 4, 7}, {"c", 5, 8}, {"late", 0, 0}};
+  std::vector<std::unique_ptr<AgentProcess>> agents;
+  for (int i = 0; i < 3; ++i) {
+    const auto& p = published[i];
+    agents.push_back(std::make_unique<AgentProcess>(p.name, dir,
+                                                    settings(v, 0, synthetic(p.rooms, p.planes))));
+  }
+  const bool all_listed = eventually(10s, [&] {
+    return listsExactly(*agents[0], {"b", "c"}) && listsExactly(*agents[1], {"a", "c"}) &&
+           listsExactly(*agents[2], {"a", "b"});
+  });
+  EXPECT_TRUE(all_listed) << "peers not listed within 10 s";
+  for (const auto& agent : agents) {
+    EXPECT_TRUE(eventually(5s, [&] { return receivedEverything(*agent, published); }))
+        << agent->name() << " did not receive every synthetic sample of the others";
+  }
+
+  std::this_thread::sleep_for(10s);  // the late joiner starts 10 s after the others
+  AgentProcess late("late", dir, settings(v, 0, {}));
+  EXPECT_TRUE(eventually(10s, [&] { return listsExactly(late, {"a", "b", "c"}); }));
+  EXPECT_TRUE(eventually(10s, [&] { return receivedEverything(late, published); }))
+      << "transient-local state did not reach the late joiner";
+  for (auto& agent : agents) EXPECT_EQ(agent->stop(), 0) << agent->name();
+  EXPECT_EQ(late.stop(), 0);
+}
+
+// When did `observer` see `peer` change to `change` (unix seconds), if it did after `since`?
+std::optional<double> changeTime(const AgentProcess& observer, const std::string& peer,
+                                 const std::string& change, double since) {
+  const auto stats = observer.read("stats.json");
+  if (!stats) return std::nullopt;
+  for (const auto& e : (*stats)["peer_events"]) {
+    if (e["peer"] == peer && e["change"] == change && e["unix_s"].get<double>() >= since) {
+      return e["unix_s"].get<double>();
+    }
+  }
+  return std::nullopt;
+}
+
+TEST_P(TransportTest, AKilledAgentIsDroppedWithinTheLeaseAndReAddedOnRestart) {
+  const Variant& v = GetParam();
+  const auto dir = testDir(std::string("kill-") + v.name);
+  constexpr double kLease = 2.0;  // dds.liveliness_lease_s
+  auto sets = settings(v, 1, {"dds.liveliness_lease_s=2.0"});
+  AgentProcess a("a", dir, sets), b("b", dir, sets), c("c", dir, sets);
+  ASSERT_TRUE(eventually(10s, [&] {
+    return listsExactly(a, {"b", "c"}) && listsExactly(b, {"a", "c"}) && listsExactly(c, {"a", "b"});
+  }));
+
+  const double killed_at = unixNow();
+  c.kill();
+  ASSERT_TRUE(eventually(10s, [&] { return listsExactly(a, {"b"}) && listsExactly(b, {"a"}); }))
+      << "the killed agent was not dropped";
+  for (const AgentProcess* observer : {&a, &b}) {
+    const auto left = changeTime(*observer, "c", "left", killed_at);
+    ASSERT_TRUE(left) << observer->name();
+    // Each status sample (1 Hz) renews the lease: the loss shows within the lease.
+    EXPECT_LE(*left - killed_at, kLease + 0.2) << observer->name();
+  }
+
+  c.start();
+  EXPECT_TRUE(eventually(10s, [&] {
+    return listsExactly(a, {"b", "c"}) && listsExactly(b, {"a", "c"}) && listsExactly(c, {"a", "b"});
+  })) << "the restarted agent was not re-added";
+  EXPECT_TRUE(changeTime(a, "c", "rejoined", killed_at));
+  EXPECT_TRUE(changeTime(b, "c", "rejoined", killed_at));
+  EXPECT_EQ(a.stop(), 0);
+  EXPECT_EQ(b.stop(), 0);
+  EXPECT_EQ(c.stop(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Transports, TransportTest, ::testing::Values(kDefault, kUnicast),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(TransportScale, ThreeHundredRoomsAndAThousandPlanesArriveWhole) {
+  const auto dir = testDir("scale");
+  const auto sets = settings(kDefault, 5, synthetic(300, 1000));
+  AgentProcess a("a", dir, sets);
+  AgentProcess b("b", dir, settings(kDefault, 5, {}));
+  const std::vector<Published> published{{"a", 300, 1000}};
+  EXPECT_TRUE(eventually(20s, [&] { return receivedEverything(b, published); }))
+      << "past Fast DDS' default of 10 instances, writes must not be lost";
+  const auto stats = a.read("stats.json");
+  ASSERT_TRUE(stats);
+  EXPECT_EQ((*stats)["topics"]["sgraphs/plane_vertices"]["samples_sent"], 1000);
+  EXPECT_EQ(a.stop(), 0);
+  EXPECT_EQ(b.stop(), 0);
+}
+
+TEST(TransportScale, AMegabyteRoomGeometryCrossesUdp) {
+  const auto dir = testDir("geometry");
+  constexpr int kPoints = 175'000;  // 3 int16 each: 1.05 MB of points
+  auto udp = [](std::vector<std::string> extra) {
+    extra.push_back("dds.shared_memory=false");
+    return settings(kDefault, 6, extra);
+  };
+  AgentProcess owner("owner", dir,
+                     udp({"synthetic.rooms=1", "synthetic.geometry_points=" + std::to_string(kPoints)}));
+  AgentProcess asker("asker", dir, udp({"synthetic.request_geometry=true"}));
+  EXPECT_TRUE(eventually(30s, [&] {
+    const auto received = asker.read("received.json");
+    return received && (*received)["room_geometry"].contains("owner") &&
+           (*received)["room_geometry"]["owner"]["0"] == kPoints;
+  })) << "the 1 MB geometry did not arrive whole over UDP";
+  const auto stats = owner.read("stats.json");
+  ASSERT_TRUE(stats);
+  EXPECT_GE((*stats)["topics"]["sgraphs/room_geometry"]["bytes_sent"].get<std::uint64_t>(),
+            6u * kPoints);
+  EXPECT_EQ(owner.stop(), 0);
+  EXPECT_EQ(asker.stop(), 0);
+}
+
+TEST(AgentCli, BadConfigExitsTwoAndNamesTheKey) {
+  const auto dir = testDir("cli");
+  AgentProcess bad("bad", dir, {"dds.domian_id=3"});
+  EXPECT_EQ(bad.wait(10s), 2);
+  std::ifstream log(bad.dir() / "stderr.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("unknown key 'dds.domian_id'"), std::string::npos) << text;
+}
+
+TEST(AgentCli, FailedStartExitsThree) {
+  const auto dir = testDir("start");
+  // An interface that does not exist: DDS cannot start, which is not a config syntax error.
+  AgentProcess bad("bad", dir, {"dds.interfaces=[no-such-interface0]", "dds.domain_id=79"});
+  EXPECT_EQ(bad.wait(10s), 3);
+}
+
+TEST(AgentCli, LingerEndsAnAgentCleanly) {
+  const auto dir = testDir("linger");
+  AgentProcess agent("solo", dir, {"dds.domain_id=78", "agent.linger_s=1", "synthetic.rooms=2"});
+  EXPECT_EQ(agent.wait(15s), 0);
+  const auto stats = agent.read("stats.json");
+  ASSERT_TRUE(stats);
+  EXPECT_EQ((*stats)["topics"]["sgraphs/room_descriptors"]["samples_sent"], 2);
+}
+
+}  // namespace
+}  // namespace sgraphs::test
