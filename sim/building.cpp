@@ -293,7 +293,9 @@ Building buildBuilding(const Scenario& scenario) {
       // Cut the wall (extended over the corners) and the face at every opening through it.
       std::vector<std::pair<double, double>> cuts;
       for (const auto& o : openings)
-        if (o.along_x == ax && o.line_in < c1 - kEps && o.line_out > c0 + kEps) cuts.push_back({o.lo, o.hi});
+        if (o.along_x == ax && o.line_in < c1 - kEps && o.line_out > c0 + kEps && o.hi > face_lo - t &&
+            o.lo < face_hi + t)
+          cuts.push_back({o.lo, o.hi});
       std::sort(cuts.begin(), cuts.end());
       double wall_from = face_lo - t, face_from = face_lo;
       auto facePoint = [&](double a) { return ax ? Eigen::Vector2d(a, line) : Eigen::Vector2d(line, a); };

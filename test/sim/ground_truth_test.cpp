@@ -38,7 +38,7 @@ TEST_P(GroundTruthTest, WallPlanesAndRoomsAgreeWithTheBuiltWalls) {
           const Vector3 p(q.x(), q.y(), z);
           EXPECT_NEAR(w.plane_world.signedDistance(p), 0.0, 1e-9);
           EXPECT_TRUE(insideSomeBox(b, p - 0.01 * n)) << room.name << " " << w.side << " no wall behind the face";
-          EXPECT_FALSE(insideSomeBox(b, p + 0.01 * n)) << room.name << " " << w.side << " blocked face";
+          EXPECT_FALSE(insideSomeBox(b, p + 0.01 * n)) << room.name << " " << w.side << " blocked face at " << p.transpose();
           // A horizontal ray from inside meets the face at the plane's distance (unless a
           // pillar stands in the way, which is shorter, never longer).
           const Vector3 o = p + 0.8 * n;

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "sim/ground_truth.hpp"
+#include "sim/sensor_source.hpp"
 #include "sim/simulation.hpp"
 #include "sim_test_util.hpp"
 
