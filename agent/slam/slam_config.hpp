@@ -66,8 +66,8 @@ struct BackendConfig {
   double odom_min_sigma_translation_m = 0.005;  // floor for edges with little motion
   double odom_min_sigma_rotation_deg = 0.05;
   // Pose-plane measurement noise (minimal plane error: 2 normal angles, offset).
-  double plane_sigma_angle_deg = 1.0;
-  double plane_sigma_distance_m = 0.03;
+  double plane_sigma_angle_deg = 0.5;
+  double plane_sigma_distance_m = 0.02;
   double plane_huber = 1.0;             // Huber scale on the whitened residual
   // Room factors: mid-plane residuals (m); floor-room: room origin on the floor plane.
   double room_sigma_m = 0.10;

@@ -1,0 +1,11 @@
+if(TARGET sgraphs_slam)
+  sgraphs_add_test(slam_frontend_test SOURCES frontend_test.cpp LIBS sgraphs_slam LABELS unit)
+  sgraphs_add_test(slam_backend_test SOURCES backend_test.cpp LIBS sgraphs_slam LABELS unit)
+endif()
+if(TARGET sgraphs_eval)
+  sgraphs_add_test(slam_eval_test SOURCES eval_test.cpp LIBS sgraphs_eval LABELS unit)
+endif()
+if(TARGET sgraphs_slam_pipeline AND TARGET sgraphs_eval)
+  sgraphs_add_test(slam_e2e_test SOURCES e2e_test.cpp LIBS sgraphs_slam_pipeline sgraphs_eval
+                   LABELS slam)
+endif()
