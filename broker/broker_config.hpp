@@ -72,6 +72,13 @@ struct BrokerConfig {
   int min_support = 1;                     // room matches needed to accept
   double runner_up_ratio = 0.5;            // accept only if a competing hypothesis has support
                                            // < ratio x the best's (1 vs 1, 3 vs 2: refused)
+  // Repeated structure: a room whose descriptor matches another room of the same agent (same
+  // kind and size) is a twin. A set with a twin needs this support and no rival at all.
+  int min_support_repetitive = 2;
+  // Uniqueness can only be judged against more than one room: before both agents have this
+  // many rooms, nothing is accepted (two robots' first rooms in a corridor of identical rooms
+  // match each other perfectly).
+  int min_rooms_each = 2;
 };
 
 }  // namespace sgraphs::broker

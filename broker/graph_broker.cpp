@@ -44,7 +44,7 @@ bool sizesCompatible(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double 
 
 ConsistencyConfig consistencyOf(const BrokerConfig& c) {
   return {c.consistency_translation_m, c.consistency_rotation_deg * kDegToRad, c.distinct_factor,
-          c.min_support, c.runner_up_ratio};
+          c.min_support, c.runner_up_ratio, c.min_support_repetitive};
 }
 
 ScanContextLimits limitsOf(const BrokerConfig& c) {
@@ -87,7 +87,9 @@ bool GraphBroker::setOwnRoom(const OwnRoom& room) {
                                            return h.rooms.self_room == room.room_id;
                                          }),
                           peer.hypotheses.end());
-    peer.hypotheses_changed |= before != peer.hypotheses.size();
+    // Any new room may be a twin of a matched one: selection is redone.
+    peer.hypotheses_changed = true;
+    (void)before;
     for (auto& [id, peer_room] : peer.rooms) peer_room.needs_search = true;
   }
   return true;
@@ -145,6 +147,8 @@ bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
   PeerRoom& room = peer.rooms[d.room_id];
   room.descriptor = d;
   room.sc = std::move(decoded.descriptor);
+  peer.twins_dirty = true;
+  peer.hypotheses_changed = true;
   return true;
 }
 
@@ -212,6 +216,39 @@ void GraphBroker::rebuildIndex() {
   }
   own_index_.build(std::move(keys));
   own_index_dirty_ = false;
+
+  own_twins_.clear();
+  for (auto i = own_.begin(); i != own_.end(); ++i) {
+    for (auto j = std::next(i); j != own_.end(); ++j) {
+      const OwnRoom& a = i->second.room;
+      const OwnRoom& b = j->second.room;
+      if (alike(i->second.descriptor, a.kind, a.size_m, j->second.descriptor, b.kind, b.size_m)) {
+        own_twins_.insert(i->first);
+        own_twins_.insert(j->first);
+      }
+    }
+  }
+}
+
+bool GraphBroker::alike(const ScanContext& a, RoomKind kind_a, const Eigen::Vector2d& size_a,
+                        const ScanContext& b, RoomKind kind_b, const Eigen::Vector2d& size_b) const {
+  return kind_a == kind_b && sizesCompatible(size_a, size_b, config_.max_size_difference_m) &&
+         distance(a, b).distance <= config_.descriptor_threshold;
+}
+
+void GraphBroker::updatePeerTwins(Peer& peer) {
+  peer.twins.clear();
+  for (auto i = peer.rooms.begin(); i != peer.rooms.end(); ++i) {
+    for (auto j = std::next(i); j != peer.rooms.end(); ++j) {
+      const PeerRoomDescriptor& a = i->second.descriptor;
+      const PeerRoomDescriptor& b = j->second.descriptor;
+      if (alike(i->second.sc, a.kind, a.size_m, j->second.sc, b.kind, b.size_m)) {
+        peer.twins.insert(i->first);
+        peer.twins.insert(j->first);
+      }
+    }
+  }
+  peer.twins_dirty = false;
 }
 
 void GraphBroker::findCandidates(BrokerOutput& out) {
@@ -360,7 +397,17 @@ void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
   for (auto& [name, peer] : peers_) {
     if (!peer.hypotheses_changed) continue;
     peer.hypotheses_changed = false;
-    const Selection selection = selectConsistentSet(peer.hypotheses, consistency);
+    if (peer.hypotheses.empty()) continue;
+    if (peer.twins_dirty) updatePeerTwins(peer);
+    for (MatchHypothesis& h : peer.hypotheses) {
+      h.has_twin = own_twins_.count(h.rooms.self_room) != 0 || peer.twins.count(h.rooms.peer_room) != 0;
+    }
+    Selection selection = selectConsistentSet(peer.hypotheses, consistency);
+    const auto min_rooms = static_cast<std::size_t>(std::max(config_.min_rooms_each, 1));
+    if (selection.accepted && (own_.size() < min_rooms || peer.rooms.size() < min_rooms)) {
+      selection.accepted = false;
+      selection.reason = "too_few_rooms";
+    }
     if (!selection.accepted) {
       for (const std::size_t m : selection.members) {
         const MatchHypothesis& h = peer.hypotheses[m];

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,8 @@ class GraphBroker {
     std::map<RoomPair, bool> examined;         // pairs already looked at
     std::vector<MatchHypothesis> hypotheses;   // validated room matches
     bool hypotheses_changed = false;
+    std::set<RoomId> twins;  // its rooms that look like another of its rooms
+    bool twins_dirty = false;
     std::optional<Alignment> alignment;
   };
 
@@ -113,12 +116,16 @@ class GraphBroker {
   void reject(BrokerOutput& out, RejectedCandidate candidate);
   bool dropSample(const std::string& reason);
   void rebuildIndex();
+  bool alike(const ScanContext& a, RoomKind kind_a, const Eigen::Vector2d& size_a,
+             const ScanContext& b, RoomKind kind_b, const Eigen::Vector2d& size_b) const;
+  void updatePeerTwins(Peer& peer);
 
   BrokerConfig config_;
   std::map<RoomId, OwnEntry> own_;
   RingKeyIndex own_index_;
   std::vector<RoomId> own_index_ids_;
   bool own_index_dirty_ = false;
+  std::set<RoomId> own_twins_;
   std::map<std::string, Peer> peers_;
   std::vector<RejectedCandidate> rejected_;
   std::map<std::string, std::uint64_t> counters_;

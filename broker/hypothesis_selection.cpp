@@ -77,8 +77,14 @@ Selection selectConsistentSet(const std::vector<MatchHypothesis>& hypotheses,
   selection.members = sets[best];
   selection.support = sets[best].size();
   selection.runner_up_support = runner_up;
+  const bool repetitive = std::any_of(selection.members.begin(), selection.members.end(),
+                                      [&](std::size_t m) { return hypotheses[m].has_twin; });
   if (selection.support < static_cast<std::size_t>(std::max(config.min_support, 1))) {
     selection.reason = "support";
+  } else if (repetitive &&
+             (selection.support < static_cast<std::size_t>(config.min_support_repetitive) ||
+              runner_up > 0)) {
+    selection.reason = "repetitive";
   } else if (static_cast<double>(runner_up) >=
              config.runner_up_ratio * static_cast<double>(selection.support)) {
     selection.reason = "ambiguous";

@@ -23,6 +23,9 @@ struct MatchHypothesis {
   double descriptor_distance = 1.0;
   double fitness = 0.0;
   double inlier_ratio = 0.0;
+  // One of its rooms has a look-alike in its own agent's map: then swapping rooms gives
+  // other hypotheses just as good, and the building may repeat where nobody has looked yet.
+  bool has_twin = false;
 };
 
 struct ConsistencyConfig {
@@ -31,6 +34,7 @@ struct ConsistencyConfig {
   double distinct_factor = 3.0;  // farther than factor x tolerance: a competing hypothesis
   int min_support = 1;
   double runner_up_ratio = 0.5;
+  int min_support_repetitive = 2;  // with a twin room in the set: this many, and no rival
 };
 
 bool transformsAgree(const Isometry3& a, const Isometry3& b, double translation_m,
@@ -41,7 +45,7 @@ struct Selection {
   std::vector<std::size_t> members;  // indices of the best agreeing set (even if refused)
   std::size_t support = 0;           // its size
   std::size_t runner_up_support = 0; // largest set distinct from it
-  std::string reason;                // why refused: "no_hypotheses", "support", "ambiguous"
+  std::string reason;  // why refused: no_hypotheses, support, repetitive, ambiguous
 };
 
 Selection selectConsistentSet(const std::vector<MatchHypothesis>& hypotheses,

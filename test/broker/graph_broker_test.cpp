@@ -16,9 +16,10 @@ using broker::BrokerConfig;
 using broker::GraphBroker;
 using broker::RoomId;
 
-BrokerConfig configFor(const std::string& self) {
+BrokerConfig configFor(const std::string& self, int min_rooms_each = 2) {
   BrokerConfig config;
   config.self_agent = self;
+  config.min_rooms_each = min_rooms_each;
   return config;
 }
 
@@ -33,8 +34,10 @@ void shareDescriptors(GraphBroker& from, GraphBroker& to, const std::vector<Room
 struct TwoAgents {
   Isometry3 T_world_a = makePose(1.0, -2.0, 0.0, 0.4);
   Isometry3 T_world_b = makePose(-3.0, 5.0, 0.0, -2.0);
-  GraphBroker a{configFor("a")};
-  GraphBroker b{configFor("b")};
+  explicit TwoAgents(int min_rooms_each = 2)
+      : a(configFor("a", min_rooms_each)), b(configFor("b", min_rooms_each)) {}
+  GraphBroker a;
+  GraphBroker b;
   Isometry3 T_a_b() const { return T_world_a.inverse() * T_world_b; }
 };
 
@@ -85,10 +88,14 @@ TEST(GraphBroker, SecondSharedRoomRefinesTheAlignment) {
   std::mt19937 rng(3);
   const auto first = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
   const auto second = place(test::officeRoom(7.0, 3.5), 9.0, 1.0, M_PI / 2);
+  const auto only_a = place(test::officeRoom(4.0, 3.0), -8.0, 0.0, 0.0);
+  const auto only_b = place(test::officeRoom(10.0, 2.5), 0.0, 8.0, 0.0);
   s.a.setOwnRoom(test::ownRoomFor(first, s.T_world_a, 1, test::centreError(rng, 0.05)));
   s.b.setOwnRoom(test::ownRoomFor(first, s.T_world_b, 11, test::centreError(rng, 0.05)));
-  shareDescriptors(s.b, s.a, {11});
-  shareDescriptors(s.a, s.b, {1});
+  s.a.setOwnRoom(test::ownRoomFor(only_a, s.T_world_a, 3, test::centreError(rng, 0.05)));
+  s.b.setOwnRoom(test::ownRoomFor(only_b, s.T_world_b, 13, test::centreError(rng, 0.05)));
+  shareDescriptors(s.b, s.a, {11, 13});
+  shareDescriptors(s.a, s.b, {1, 3});
   test::exchange(s.a, s.b, 1.0);
   ASSERT_TRUE(s.a.alignment("b").has_value()) << test::describeRejections(s.a);
   EXPECT_EQ(s.a.alignment("b")->revision, 1u);
@@ -124,13 +131,37 @@ TEST(GraphBroker, IdenticalRoomsInARowAreNeverAligned) {
   EXPECT_FALSE(s.a.alignment("b").has_value());
   EXPECT_FALSE(s.b.alignment("a").has_value());
   const auto& rejected = s.a.rejected();
-  EXPECT_TRUE(std::any_of(rejected.begin(), rejected.end(),
-                          [](const auto& r) { return r.reason == "ambiguous"; }));
+  EXPECT_TRUE(std::any_of(rejected.begin(), rejected.end(), [](const auto& r) {
+    return r.reason == "ambiguous" || r.reason == "repetitive";
+  }));
   EXPECT_GE(s.a.stats().hypotheses, 3u);  // the matches were found, then refused
 }
 
-TEST(GraphBroker, BadSamplesAreRejectedAndCounted) {
+// Two robots' first rooms in a corridor of identical rooms: a perfect match, and nothing yet
+// says the building repeats. Nothing is accepted before each agent has a second room.
+TEST(GraphBroker, FirstRoomsWaitForASecondRoomEach) {
   TwoAgents s;
+  std::mt19937 rng(2);
+  const test::RoomSpec spec = test::officeRoom(6.0, 4.0);
+  s.a.setOwnRoom(test::ownRoomFor(place(spec, 0.0, 0.0, 0.0), s.T_world_a, 1, test::centreError(rng, 0.05)));
+  s.b.setOwnRoom(test::ownRoomFor(place(spec, 7.0, 0.0, 0.0), s.T_world_b, 11, test::centreError(rng, 0.05)));
+  shareDescriptors(s.a, s.b, {1});
+  shareDescriptors(s.b, s.a, {11});
+  test::exchange(s.a, s.b, 1.0);
+  EXPECT_FALSE(s.a.alignment("b").has_value());
+  EXPECT_EQ(s.a.rejected().back().reason, "too_few_rooms");
+  // Their second rooms are the same kind of room again: a twin on each side, never accepted.
+  s.a.setOwnRoom(test::ownRoomFor(place(spec, 14.0, 0.0, 0.0), s.T_world_a, 2, test::centreError(rng, 0.05)));
+  s.b.setOwnRoom(test::ownRoomFor(place(spec, 21.0, 0.0, 0.0), s.T_world_b, 12, test::centreError(rng, 0.05)));
+  shareDescriptors(s.a, s.b, {2});
+  shareDescriptors(s.b, s.a, {12});
+  test::exchange(s.a, s.b, 2.0);
+  EXPECT_FALSE(s.a.alignment("b").has_value());
+  EXPECT_FALSE(s.b.alignment("a").has_value());
+}
+
+TEST(GraphBroker, BadSamplesAreRejectedAndCounted) {
+  TwoAgents s(1);  // one room each is all this test needs
   std::mt19937 rng(5);
   const auto room = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
   s.a.setOwnRoom(test::ownRoomFor(room, s.T_world_a, 1, Vector3::Zero()));

@@ -15,8 +15,8 @@ MatchHypothesis hypothesis(RoomId self_room, RoomId peer_room, const Isometry3& 
   return h;
 }
 
-const Isometry3 kTrue = makePose(3.0, -1.0, 0.0, 0.7);
-const Isometry3 kShifted = makePose(10.0, -1.0, 0.0, 0.7);  // one room pitch along a corridor
+Isometry3 const kTrue = makePose(3.0, -1.0, 0.0, 0.7);
+Isometry3 const kShifted = makePose(10.0, -1.0, 0.0, 0.7);  // one room pitch along a corridor
 
 TEST(HypothesisSelection, OneMatchWithoutRivalIsAccepted) {
   const Selection s = selectConsistentSet({hypothesis(1, 11, kTrue)}, {});
@@ -80,6 +80,35 @@ TEST(HypothesisSelection, InformationFollowsTheRoomFrame) {
   const Isometry3 T_perturbed = A * X * expSE3(delta) * B.inverse();
   const Vector6 xi = logSE3(T.inverse() * T_perturbed);
   EXPECT_NEAR(xi.dot(Lambda * xi), delta.dot(H * delta), 1e-3 * delta.dot(H * delta));
+}
+
+}  // namespace
+}  // namespace sgraphs::broker
+
+namespace sgraphs::broker {
+namespace {
+
+TEST(HypothesisSelection, TwinRoomsNeedTwoMatchesAndNoRival) {
+  auto twin = [](MatchHypothesis h) {
+    h.has_twin = true;
+    return h;
+  };
+  // Alone and unrivalled, but its room has a look-alike: not enough.
+  Selection s = selectConsistentSet({twin(hypothesis(1, 11, kTrue))}, {});
+  EXPECT_FALSE(s.accepted);
+  EXPECT_EQ(s.reason, "repetitive");
+  // Two agreeing matches and nothing else: accepted.
+  s = selectConsistentSet({twin(hypothesis(1, 11, kTrue)), twin(hypothesis(2, 12, kTrue))}, {});
+  EXPECT_TRUE(s.accepted);
+  // Four against two (a building symmetric under a half turn): refused.
+  const Isometry3 kHalfTurn = makePose(17.8, 0.0, 0.0, M_PI) * kTrue;
+  s = selectConsistentSet({twin(hypothesis(1, 13, kHalfTurn)), twin(hypothesis(2, 12, kHalfTurn)),
+                           twin(hypothesis(3, 11, kHalfTurn)), twin(hypothesis(4, 14, kHalfTurn)),
+                           twin(hypothesis(1, 14, kTrue)), twin(hypothesis(4, 13, kTrue))},
+                          {});
+  EXPECT_FALSE(s.accepted);
+  EXPECT_EQ(s.support, 4u);
+  EXPECT_EQ(s.runner_up_support, 2u);
 }
 
 }  // namespace
