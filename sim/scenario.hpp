@@ -56,7 +56,7 @@ struct BuildingSpec {
 struct OdometryNoise {
   double translation_sigma = 0.02;        // m/sqrt(m): per-axis xy random walk per metre walked
   double heading_sigma_deg = 0.2;         // deg/sqrt(m): yaw random walk per metre walked
-  double turn_heading_sigma_deg = 0.5;    // deg/sqrt(rad): yaw random walk per radian turned
+  double turn_heading_sigma_deg = 0.2;    // deg/sqrt(rad): yaw random walk per radian turned
   double z_sigma = 0.0;                   // m/sqrt(m): vertical random walk (gravity-aligned: 0)
 };
 
