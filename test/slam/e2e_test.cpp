@@ -1,0 +1,63 @@
+// End to end on construction_site (issue 4's "done when"): each robot alone, three seeds.
+// S-Graph ATE <= 0.5 x odometry ATE; every room the robot walked through detected
+// (recall >= 0.9), no phantom rooms (precision >= 0.95), centre error <= 0.15 m.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "agent/slam/pipeline.hpp"
+#include "sim/eval/report.hpp"
+#include "sim/ground_truth.hpp"
+#include "sim/scenario.hpp"
+#include "sim/simulation.hpp"
+
+namespace sgraphs::slam {
+namespace {
+
+struct Case {
+  std::string robot;
+  std::uint64_t seed;
+};
+
+class ConstructionSite : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
+  const Case c = GetParam();
+  const sim::Simulation simulation(sim::loadScenario("construction_site"), c.seed, c.robot);
+  const sim::GroundTruth gt = sim::groundTruthOf(simulation);
+  const std::filesystem::path dir = std::filesystem::path(SGRAPHS_BIN_DIR) / ".." / "test-output" /
+                                    ("slam_e2e_" + c.robot + "_" + std::to_string(c.seed));
+  std::filesystem::create_directories(dir);
+  std::string error;
+  ASSERT_TRUE(sim::writeTum(sim::groundTruthTrajectory(simulation, c.robot),
+                            (dir / "groundtruth.tum").string(), &error)) << error;
+
+  auto source = sim::makeSimSource("construction_site", c.seed, c.robot);
+  const OfflineResult run = runOffline(*source, SlamConfig{}, dir.string());
+  ASSERT_TRUE(run.ok) << run.error;
+
+  eval::AgentEvaluation e;
+  ASSERT_TRUE(eval::evaluateAgent(gt, c.robot, (dir / "groundtruth.tum").string(), dir.string(), e,
+                                  error)) << error;
+  std::cout << c.robot << " seed " << c.seed << ": keyframes " << run.keyframes << ", planes "
+            << run.planes << ", rooms " << run.rooms << ", ATE " << e.ate.rmse_m << " m, odometry "
+            << e.odometry_ate.rmse_m << " m, precision " << e.rooms.rooms_precision << ", recall "
+            << e.rooms.rooms_recall << ", centre error mean " << e.rooms.room_centre_error_m
+            << " max " << e.rooms.room_centre_error_max_m << " m, real-time x"
+            << run.realTimeFactor() << '\n';
+  EXPECT_LE(e.ate.rmse_m, 0.5 * e.odometry_ate.rmse_m);
+  EXPECT_GE(e.rooms.rooms_recall, 0.9);
+  EXPECT_GE(e.rooms.rooms_precision, 0.95);
+  EXPECT_LE(e.rooms.room_centre_error_max_m, 0.15);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, ConstructionSite,
+                         ::testing::Values(Case{"a", 1}, Case{"b", 1}, Case{"a", 2}, Case{"b", 2},
+                                           Case{"a", 3}, Case{"b", 3}),
+                         [](const auto& info) {
+                           return info.param.robot + "_seed" + std::to_string(info.param.seed);
+                         });
+
+}  // namespace
+}  // namespace sgraphs::slam
