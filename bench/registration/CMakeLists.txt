@@ -10,3 +10,6 @@ sgraphs_add_benchmark(bench_registration
   LIBS sgraphs_registration sgraphs_cloud_io ${PCL_LIBRARIES} OpenMP::OpenMP_CXX)
 target_include_directories(bench_registration PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(bench_registration PRIVATE ${PCL_DEFINITIONS})
+# GCC 12 reports a false -Warray-bounds inside Eigen's SSE loads as PCL instantiates
+# Eigen::umeyama; it is not in our code and would break -Werror builds.
+target_compile_options(bench_registration PRIVATE -Wno-array-bounds)
