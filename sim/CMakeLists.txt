@@ -25,6 +25,15 @@ if(TARGET CLI11::CLI11)
 endif()
 sgraphs_warnings(sgraphs-sim)
 
+# The OctoMap world (real buildings as occupancy octrees) is optional and kept apart.
+find_package(octomap QUIET)
+if(octomap_FOUND)
+  add_library(sgraphs_sim_octree octree_world.cpp)
+  target_include_directories(sgraphs_sim_octree SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(sgraphs_sim_octree PUBLIC sgraphs_common ${OCTOMAP_LIBRARIES})
+  sgraphs_warnings(sgraphs_sim_octree)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt)
   add_subdirectory(eval)
 endif()

@@ -7,3 +7,7 @@ sgraphs_add_test(sim_test
 if(TARGET sgraphs-sim)
   add_dependencies(sim_test sgraphs-sim)
 endif()
+
+if(TARGET sgraphs_sim_octree)
+  sgraphs_add_test(sim_octree_test SOURCES octree_world_test.cpp LIBS sgraphs_sim sgraphs_sim_octree LABELS unit)
+endif()
