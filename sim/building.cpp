@@ -250,13 +250,12 @@ Building buildBuilding(const Scenario& scenario) {
       if (!other.contains(probe + along * (0.5 * ds.width + kDoorMargin)) ||
           !other.contains(probe - along * (0.5 * ds.width + kDoorMargin)))
         throw ScenarioError(src + ": " + what + " opens only partly into '" + other.spec.name + "'");
+      // The same doorway declared from both sides: centres one wall thickness apart.
       bool duplicate = false;
+      const std::size_t uj = static_cast<std::size_t>(j);
       for (const auto& d : b.doors) {
-        const Eigen::Vector2d other_centre = (d.space_a == static_cast<std::size_t>(j)) ? d.centre : d.centre;
-        if (((d.space_a == i && d.space_b == static_cast<std::size_t>(j)) ||
-             (d.space_b == i && d.space_a == static_cast<std::size_t>(j))) &&
-            (other_centre - centre).norm() < t + 0.5 * d.width)
-          duplicate = true;
+        const bool same_pair = (d.space_a == i && d.space_b == uj) || (d.space_b == i && d.space_a == uj);
+        if (same_pair && (d.centre - centre).norm() < t + 0.5 * d.width) duplicate = true;
       }
       if (duplicate) continue;
       Door d;

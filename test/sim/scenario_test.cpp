@@ -54,6 +54,18 @@ TEST(Scenario, TheGoodOneBuildsAndWalksBothRooms) {
   }
 }
 
+TEST(Scenario, ADoorDeclaredFromBothSidesIsOneDoorAndTransitRoomsCountAsVisited) {
+  const std::string both = replaced(kGood, "max: [10, 4]}", "max: [10, 4], doors: [west]}");
+  const Simulation sim(parseScenario(both, "both.yaml"), 1);
+  EXPECT_EQ(sim.building().doors.size(), 1u);
+  // A - B - C in a row; a robot assigned A and C walks through B.
+  const std::string chain = replaced(replaced(both, "max: [10, 4], doors: [west]}",
+                                              "max: [10, 4], doors: [west, east]}\n  - {name: C, min: [10.2, 0], max: [14, 4]}"),
+                                     "rooms: [A, B]", "rooms: [A, C]");
+  const Simulation chained(parseScenario(chain, "chain.yaml"), 1);
+  EXPECT_EQ(chained.robot("r")->route.rooms_visited, (std::vector<std::string>{"A", "B", "C"}));
+}
+
 struct BadCase {
   const char* what;
   std::string yaml;
