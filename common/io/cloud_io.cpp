@@ -127,7 +127,8 @@ CloudWriteResult writePly(const std::string& path, const PointCloud& points,
   int status = -1;
   try {
     pcl::PLYWriter writer;
-    status = writer.write(path, cloud, format != CloudFileFormat::kAscii);
+    // No camera element: PCL's own reader warns about every one of its properties.
+    status = writer.write(path, cloud, format != CloudFileFormat::kAscii, /*use_camera=*/false);
   } catch (const std::exception& e) {
     return failure(std::string("failed to write ") + path + ": " + e.what());
   }

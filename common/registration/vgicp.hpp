@@ -54,20 +54,26 @@ struct RegistrationResult {
   std::size_t num_inliers = 0;
   // Gauss-Newton Hessian J^T W J and gradient J^T W e at the final pose, in the tangent of
   // T_target_source (right perturbation, (rho, phi) order as expSE3): the information of the
-  // estimate, e.g. for a factor or the broker's covariance (H^-1).
+  // estimate. The covariances are regularised to a fixed, unit-free shape, so H is relative
+  // information: scale it (e.g. by the expected residual variance) before using H^-1 as a
+  // metric covariance.
   Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
   Vector6 b = Vector6::Zero();
   double error = 0.0;  // E(T) at the final pose (sum of Mahalanobis terms)
   // Mean Mahalanobis term per correspondence at the final pose: E(T) / #correspondences.
-  // Dimensionless (covariances are regularised to a fixed shape); small for a good match
-  // (about 1-3 on the real LiDAR pair, large for a wrong one). The broker's d_t.
+  // Dimensionless. On the real LiDAR pair with the defaults: 0.25 at convergence, 0.4 at
+  // 5 cm off, 0.8 at 10 cm, 1.6 at 20 cm. A voxel bounds each residual, so far-off poses
+  // score low again on the few points that still land in a voxel: judge a match by fitness
+  // (the broker's d_t) together with inlier_ratio, which falls monotonically (0.57 there,
+  // 0.52 at 10 cm, 0.25 at 50 cm).
   double fitness = std::numeric_limits<double>::infinity();
   double inlier_ratio = 0.0;  // num_inliers / number of source points
 };
 
 // Registers source (points and their covariances, frame "source") onto the target Gaussians,
 // from T_target_source_guess. Never throws: empty or mismatched inputs give a result with
-// converged = false and num_inliers = 0.
+// converged = false and num_inliers = 0. The map is only read: several alignments may use
+// one map concurrently. max_iterations = 0 scores the guess without moving it.
 RegistrationResult alignVGICP(const GaussianVoxelMap& target, const PointCloud& source,
                               const std::vector<Matrix3>& source_covariances,
                               const Isometry3& T_target_source_guess,

@@ -199,6 +199,25 @@ TEST_F(SyntheticRoomResult, ThreadsGiveTheSameEstimate) {
   EXPECT_EQ(one_thread.num_inliers, two_threads.num_inliers);
 }
 
+TEST_F(SyntheticRoomResult, MaxCorrespondenceDistanceDropsFarPairs) {
+  RegistrationSettings evaluate_only = settings_;
+  evaluate_only.max_iterations = 0;
+  const GaussianVoxelMap& fine = maps_.back();
+  const RegistrationResult all =
+      alignVGICP(fine, source_.points, source_.covariances, T_target_source_, evaluate_only);
+  // Within a 0.2 m voxel a point is at most ~0.35 m from the voxel mean; 5 cm keeps some.
+  evaluate_only.max_correspondence_distance_m = 0.05;
+  const RegistrationResult near =
+      alignVGICP(fine, source_.points, source_.covariances, T_target_source_, evaluate_only);
+  EXPECT_LT(near.num_inliers, all.num_inliers);
+  EXPECT_GT(near.num_inliers, 0u);
+  evaluate_only.max_correspondence_distance_m = 1e-9;
+  const RegistrationResult none =
+      alignVGICP(fine, source_.points, source_.covariances, T_target_source_, evaluate_only);
+  EXPECT_EQ(none.num_inliers, 0u);
+  EXPECT_FALSE(none.converged);
+}
+
 TEST(Vgicp, EmptyOrMismatchedInputsDoNotConverge) {
   GaussianVoxelMap target(0.5);
   const PointCloud points{{0.0, 0.0, 0.0}};
