@@ -6,14 +6,15 @@
 // Each timed iteration is one full alignment from downsampled clouds: both methods estimate
 // per-point covariances (k = 20) for source and target and build their search structure
 // (PCL: two kd-trees; VGICP: one kd-tree per cloud for covariances, then the voxel map),
-// then optimise. Counters: translation error (cm) and rotation error (deg) against ground
-// truth, and the iteration count.
+// then optimise. Counters: translation error (cm), rotation error (deg) and RMS point
+// displacement (cm) against ground truth, and the iteration count.
 #include <benchmark/benchmark.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -79,6 +80,12 @@ void reportErrors(benchmark::State& state, const Problem& problem, const Isometr
   state.counters["t_err_cm"] = 100.0 * E.translation().norm();
   state.counters["r_err_deg"] = rotationAngle(E.linear()) * 180.0 / M_PI;
   state.counters["iterations"] = iterations;
+  // One figure for both error parts: RMS displacement of the source points between the
+  // estimated and the true pose (rotation errors weigh by the points' range).
+  double sum_sq = 0.0;
+  for (const auto& p : problem.source) sum_sq += (T_estimate * p - problem.T_truth * p).squaredNorm();
+  state.counters["point_rms_cm"] =
+      100.0 * std::sqrt(sum_sq / static_cast<double>(std::max<std::size_t>(problem.source.size(), 1)));
   state.counters["source_pts"] = static_cast<double>(problem.source.size());
 }
 
@@ -104,7 +111,8 @@ void BM_PclGicp(benchmark::State& state) {
     pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
     gicp.setCorrespondenceRandomness(20);
     gicp.setMaximumIterations(64);
-    gicp.setMaxCorrespondenceDistance(1.0);
+    // PCL's default correspondence distance (5 m) is kept: on this pair it is more accurate
+    // than 1 m (0.57 vs 0.95 cm), so PCL is compared at its best.
     gicp.setTransformationEpsilon(5e-4);
     gicp.setRotationEpsilon(2e-3);
     gicp.setInputTarget(target);
