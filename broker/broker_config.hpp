@@ -76,7 +76,7 @@ struct BrokerConfig {
   // kind and size) is a twin. A set with a twin needs this support and no rival at all.
   int min_support_repetitive = 2;
   // Uniqueness can only be judged against more than one room: before both agents have this
-  // many rooms, nothing is accepted (two robots' first rooms in a corridor of identical rooms
+  // many four-wall rooms, nothing is accepted (two robots' first rooms in a corridor of identical rooms
   // match each other perfectly).
   int min_rooms_each = 2;
 };

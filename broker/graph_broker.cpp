@@ -386,6 +386,7 @@ void GraphBroker::validatePair(const std::string& peer_name, Peer& peer, const R
     h.descriptor_distance = candidate.match.distance;
     h.fitness = reg.result.fitness;
     h.inlier_ratio = reg.result.inlier_ratio;
+    h.four_wall = own.room.kind == RoomKind::kFourWall;
     peer.hypotheses.push_back(h);
     peer.hypotheses_changed = true;
     ++stats_.hypotheses;
@@ -404,7 +405,14 @@ void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
     }
     Selection selection = selectConsistentSet(peer.hypotheses, consistency);
     const auto min_rooms = static_cast<std::size_t>(std::max(config_.min_rooms_each, 1));
-    if (selection.accepted && (own_.size() < min_rooms || peer.rooms.size() < min_rooms)) {
+    const auto own_rooms = std::count_if(own_.begin(), own_.end(), [](const auto& e) {
+      return e.second.room.kind == RoomKind::kFourWall;
+    });
+    const auto peer_rooms = std::count_if(peer.rooms.begin(), peer.rooms.end(), [](const auto& e) {
+      return e.second.descriptor.kind == RoomKind::kFourWall;
+    });
+    if (selection.accepted && (static_cast<std::size_t>(own_rooms) < min_rooms ||
+                               static_cast<std::size_t>(peer_rooms) < min_rooms)) {
       selection.accepted = false;
       selection.reason = "too_few_rooms";
     }

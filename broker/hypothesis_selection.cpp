@@ -58,12 +58,14 @@ Selection selectConsistentSet(const std::vector<MatchHypothesis>& hypotheses,
     for (const std::size_t m : set) q += hypotheses[m].inlier_ratio;
     return q;
   };
+  auto support = [&](const std::vector<std::size_t>& set) {
+    return static_cast<std::size_t>(std::count_if(
+        set.begin(), set.end(), [&](std::size_t m) { return hypotheses[m].four_wall; }));
+  };
   std::size_t best = 0;
   for (std::size_t i = 1; i < sets.size(); ++i) {
-    if (sets[i].size() > sets[best].size() ||
-        (sets[i].size() == sets[best].size() && quality(sets[i]) > quality(sets[best]))) {
-      best = i;
-    }
+    const std::size_t si = support(sets[i]), sb = support(sets[best]);
+    if (si > sb || (si == sb && quality(sets[i]) > quality(sets[best]))) best = i;
   }
   const Isometry3& T_best = hypotheses[sets[best].front()].T_self_peer;
   std::size_t runner_up = 0;
@@ -72,10 +74,10 @@ Selection selectConsistentSet(const std::vector<MatchHypothesis>& hypotheses,
         !transformsAgree(T_best, hypotheses[set.front()].T_self_peer,
                          config.distinct_factor * config.translation_m,
                          config.distinct_factor * config.rotation_rad);
-    if (distinct) runner_up = std::max(runner_up, set.size());
+    if (distinct) runner_up = std::max(runner_up, support(set));
   }
   selection.members = sets[best];
-  selection.support = sets[best].size();
+  selection.support = support(sets[best]);
   selection.runner_up_support = runner_up;
   const bool repetitive = std::any_of(selection.members.begin(), selection.members.end(),
                                       [&](std::size_t m) { return hypotheses[m].has_twin; });

@@ -26,6 +26,9 @@ struct MatchHypothesis {
   // One of its rooms has a look-alike in its own agent's map: then swapping rooms gives
   // other hypotheses just as good, and the building may repeat where nobody has looked yet.
   bool has_twin = false;
+  // Four-wall rooms pin a transform down; a two-wall room (corridor) slides along its axis and
+  // corridors look alike from building to wing, so its matches refine but never decide.
+  bool four_wall = true;
 };
 
 struct ConsistencyConfig {
@@ -43,8 +46,8 @@ bool transformsAgree(const Isometry3& a, const Isometry3& b, double translation_
 struct Selection {
   bool accepted = false;
   std::vector<std::size_t> members;  // indices of the best agreeing set (even if refused)
-  std::size_t support = 0;           // its size
-  std::size_t runner_up_support = 0; // largest set distinct from it
+  std::size_t support = 0;           // its four-wall matches (two-wall ones only refine)
+  std::size_t runner_up_support = 0; // support of the best set distinct from it
   std::string reason;  // why refused: no_hypotheses, support, repetitive, ambiguous
 };
 

@@ -4,3 +4,13 @@ sgraphs_add_test(broker_tests
   LABELS unit)
 target_include_directories(broker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                 ${PROJECT_SOURCE_DIR}/test/descriptor)
+
+# On simulated robots (sim/): construction_site and symmetric_corridor over five seeds.
+if(TARGET sgraphs_sim)
+  sgraphs_add_test(broker_sim_tests
+    SOURCES simulated_broker_test.cpp
+    LIBS sgraphs_broker sgraphs_sim
+    LABELS unit)
+  target_include_directories(broker_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                      ${PROJECT_SOURCE_DIR}/test/descriptor)
+endif()

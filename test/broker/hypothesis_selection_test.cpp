@@ -88,6 +88,20 @@ TEST(HypothesisSelection, InformationFollowsTheRoomFrame) {
 namespace sgraphs::broker {
 namespace {
 
+TEST(HypothesisSelection, CorridorsRefineButNeverDecide) {
+  auto corridor = [](MatchHypothesis h) {
+    h.four_wall = false;
+    return h;
+  };
+  // A corridor alone is not enough, and a wrong corridor match is no rival to a room.
+  EXPECT_FALSE(selectConsistentSet({corridor(hypothesis(1, 11, kShifted))}, {}).accepted);
+  const Selection s = selectConsistentSet(
+      {corridor(hypothesis(1, 11, kShifted)), hypothesis(2, 12, kTrue), corridor(hypothesis(3, 13, kTrue))}, {});
+  EXPECT_TRUE(s.accepted);
+  EXPECT_EQ(s.support, 1u);
+  EXPECT_EQ(s.members.size(), 2u);  // the agreeing corridor joins the room match
+}
+
 TEST(HypothesisSelection, TwinRoomsNeedTwoMatchesAndNoRival) {
   auto twin = [](MatchHypothesis h) {
     h.has_twin = true;

@@ -1,0 +1,183 @@
+// The broker on simulated robots (sim/): each robot in its own odometry frame, room keyframes
+// from ground-truth poses and simulated VLP-16 scans, rooms revealed in the order the robots
+// walk into them, the two brokers talking through the test instead of DDS.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "broker/graph_broker.hpp"
+#include "broker_scene.hpp"
+#include "sim/scenario.hpp"
+#include "sim_rooms.hpp"
+
+namespace sgraphs {
+namespace {
+
+using broker::GraphBroker;
+
+struct SimRun {
+  test::SimAgent a, b;
+  Isometry3 T_a_b;  // ground truth: T_world_a^-1 T_world_b (start poses)
+};
+
+SimRun simulate(const std::string& scenario, std::uint64_t seed) {
+  const sim::Simulation sim(sim::loadScenario(scenario), seed);
+  const sim::GroundTruth gt = sim::groundTruthOf(sim);
+  SimRun run{test::simulateAgentRooms(sim, "a", seed), test::simulateAgentRooms(sim, "b", seed),
+             Isometry3::Identity()};
+  run.T_a_b = gt.findRobot("a")->T_world_odom.inverse() * gt.findRobot("b")->T_world_odom;
+  return run;
+}
+
+broker::BrokerConfig configFor(const std::string& self) {
+  broker::BrokerConfig config;
+  config.self_agent = self;
+  return config;
+}
+
+struct Outcome {
+  std::optional<broker::Alignment> a_b, b_a;
+  std::set<broker::RoomId> requested_by_a;  // peer (b) rooms
+  int wrong_accepted = 0;                   // alignments published far from the truth
+};
+
+// Reveals the k-th room of each robot at step k (both walk at the same pace), exchanging
+// descriptors, requests and geometry after each step; checks every published alignment.
+Outcome play(const SimRun& run, GraphBroker& a, GraphBroker& b) {
+  Outcome outcome;
+  const std::size_t steps = std::max(run.a.rooms.size(), run.b.rooms.size());
+  for (std::size_t k = 0; k < steps; ++k) {
+    if (k < run.a.rooms.size()) {
+      const auto& room = run.a.rooms[k].room;
+      a.setOwnRoom(room);
+      b.onPeerDescriptor(*a.ownDescriptor(room.room_id));
+    }
+    if (k < run.b.rooms.size()) {
+      const auto& room = run.b.rooms[k].room;
+      b.setOwnRoom(room);
+      a.onPeerDescriptor(*b.ownDescriptor(room.room_id));
+    }
+    std::vector<broker::RoomId> requested;
+    test::exchange(a, b, static_cast<double>(k), &requested);
+    outcome.requested_by_a.insert(requested.begin(), requested.end());
+    for (const auto& [alignment, truth] :
+         {std::make_pair(a.alignment("b"), run.T_a_b), std::make_pair(b.alignment("a"), run.T_a_b.inverse())}) {
+      if (alignment && (test::translationError(alignment->T_self_peer, truth) > 0.3 ||
+                        test::rotationErrorDeg(alignment->T_self_peer, truth) > 3.0)) {
+        ++outcome.wrong_accepted;
+      }
+    }
+  }
+  outcome.a_b = a.alignment("b");
+  outcome.b_a = b.alignment("a");
+  return outcome;
+}
+
+std::string nameOf(const test::SimAgent& agent, broker::RoomId id) {
+  for (const auto& r : agent.rooms) {
+    if (r.room.room_id == id) return r.name;
+  }
+  return "?";
+}
+
+// Descriptor distances between every pair of same-kind rooms of the two robots (for the
+// report: same room vs different rooms).
+void printDistances(const std::string& scenario, const SimRun& run, const GraphBroker& a,
+                    const GraphBroker& b) {
+  for (const auto& ra : run.a.rooms) {
+    for (const auto& rb : run.b.rooms) {
+      if (ra.room.kind != rb.room.kind) continue;
+      const auto da = decodeScanContext(a.ownDescriptor(ra.room.room_id)->descriptor);
+      const auto db = decodeScanContext(b.ownDescriptor(rb.room.room_id)->descriptor);
+      std::printf("%s distance a:%-15s b:%-15s %.3f%s\n", scenario.c_str(), ra.name.c_str(),
+                  rb.name.c_str(), distance(da.descriptor, db.descriptor).distance,
+                  ra.name == rb.name ? "  (same room)" : "");
+    }
+  }
+}
+
+// b's rooms that pass the descriptor stage against some room of a (what may be requested).
+std::set<broker::RoomId> candidatesOf(const SimRun& run, const GraphBroker& a,
+                                      const GraphBroker& b) {
+  const auto& config = a.config();
+  std::set<broker::RoomId> ids;
+  for (const auto& ra : run.a.rooms) {
+    for (const auto& rb : run.b.rooms) {
+      const auto da = a.ownDescriptor(ra.room.room_id), db = b.ownDescriptor(rb.room.room_id);
+      const Eigen::Vector2d sa = da->size_m, sb = db->size_m;
+      const bool sizes_ok =
+          std::abs(sa.minCoeff() - sb.minCoeff()) <= config.max_size_difference_m &&
+          std::abs(sa.maxCoeff() - sb.maxCoeff()) <= config.max_size_difference_m;
+      const double d = distance(decodeScanContext(da->descriptor).descriptor,
+                                decodeScanContext(db->descriptor).descriptor)
+                           .distance;
+      if (da->kind == db->kind && sizes_ok && d <= config.descriptor_threshold) {
+        ids.insert(rb.room.room_id);
+      }
+    }
+  }
+  return ids;
+}
+
+TEST(SimulatedBroker, ConstructionSiteAlignsOnTheCentralRoom) {
+  const SimRun run = simulate("construction_site", 1);
+  ASSERT_FALSE(run.a.rooms.empty());
+  ASSERT_FALSE(run.b.rooms.empty());
+  GraphBroker a(configFor("a")), b(configFor("b"));
+  const Outcome outcome = play(run, a, b);
+  printDistances("construction_site", run, a, b);
+
+  ASSERT_TRUE(outcome.a_b.has_value()) << test::describeRejections(a);
+  const double t_err = test::translationError(outcome.a_b->T_self_peer, run.T_a_b);
+  const double r_err = test::rotationErrorDeg(outcome.a_b->T_self_peer, run.T_a_b);
+  std::printf("construction_site: T_a_b error %.3f m %.3f deg, score %.3f, rooms %zu\n", t_err,
+              r_err, outcome.a_b->score, outcome.a_b->rooms.size());
+  EXPECT_LT(t_err, 0.05);
+  EXPECT_LT(r_err, 1.0);
+  ASSERT_EQ(outcome.a_b->rooms.size(), 1u);
+  EXPECT_EQ(nameOf(run.a, outcome.a_b->rooms[0].self_room), "central");
+  EXPECT_EQ(nameOf(run.b, outcome.a_b->rooms[0].peer_room), "central");
+  EXPECT_EQ(outcome.wrong_accepted, 0);
+
+  ASSERT_TRUE(outcome.b_a.has_value());
+  EXPECT_LT(test::translationError(outcome.b_a->T_self_peer, run.T_a_b.inverse()), 0.05);
+  EXPECT_LT(test::rotationErrorDeg(outcome.b_a->T_self_peer, run.T_a_b.inverse()), 1.0);
+
+  // Geometry was asked for candidates only: b's rooms whose descriptor is within the
+  // threshold of one of a's rooms of the same kind and size. Here: the central room and the
+  // corridor (the two wings' corridors look alike), never a wing room.
+  const std::set<broker::RoomId> candidates = candidatesOf(run, a, b);
+  for (const broker::RoomId id : outcome.requested_by_a) {
+    std::printf("a requested b's %s\n", nameOf(run.b, id).c_str());
+    EXPECT_EQ(candidates.count(id), 1u) << nameOf(run.b, id);
+    EXPECT_EQ(nameOf(run.b, id).rfind("left_", 0) == 0 && nameOf(run.b, id) != "left_corridor",
+              false);
+  }
+  EXPECT_LT(outcome.requested_by_a.size(), run.b.rooms.size());
+  EXPECT_EQ(a.stats().geometry_requests_sent, outcome.requested_by_a.size());
+}
+
+class SymmetricCorridor : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(SymmetricCorridor, AWrongAlignmentIsNeverAccepted) {
+  const SimRun run = simulate("symmetric_corridor", GetParam());
+  GraphBroker a(configFor("a")), b(configFor("b"));
+  const Outcome outcome = play(run, a, b);
+  if (GetParam() == 1) printDistances("symmetric_corridor", run, a, b);
+  std::printf("symmetric_corridor seed %lu: a-b %s, b-a %s, %lu hypotheses, %lu requests\n",
+              static_cast<unsigned long>(GetParam()), outcome.a_b ? "aligned" : "none",
+              outcome.b_a ? "aligned" : "none",
+              static_cast<unsigned long>(a.stats().hypotheses),
+              static_cast<unsigned long>(a.stats().geometry_requests_sent));
+  EXPECT_EQ(outcome.wrong_accepted, 0);
+  // The rooms really are look-alikes: matches were found (and refused), not missed.
+  EXPECT_GE(a.stats().hypotheses, 2u);
+}
+
+INSTANTIATE_TEST_SUITE_P(FiveSeeds, SymmetricCorridor, ::testing::Values(1, 2, 3, 4, 5));
+
+}  // namespace
+}  // namespace sgraphs
