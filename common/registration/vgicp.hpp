@@ -17,7 +17,10 @@
 
 namespace sgraphs {
 
-// Which target voxels a source point is compared with.
+// Which target voxels a source point is compared with. With the coarse-to-fine defaults the
+// wider neighbourhoods are no more accurate on the LiDAR pair (forward: 0.73 cm / 0.25 deg
+// for kDirect1, 0.87 / 0.29 for kDirect7, 0.91 / 0.30 for kDirect27) and cost 2-5x the time;
+// they matter for a single coarse stage, where they widen the basin.
 enum class VoxelSearch {
   kDirect1,   // its own voxel only (fastest; the VGICP default)
   kDirect7,   // plus the 6 face neighbours
