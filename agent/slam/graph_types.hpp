@@ -45,6 +45,9 @@ struct PlaneLandmark {
   Vector3 min_map = Vector3::Zero();    // horizontal: bounding box
   Vector3 max_map = Vector3::Zero();
   int observations = 0;
+  int merged_into = -1;                 // >= 0: a duplicate, folded into that plane (inactive)
+
+  bool active() const { return merged_into < 0; }
 };
 
 struct PlaneObservation {

@@ -51,6 +51,7 @@ bool writeMapJson(const std::string& path, const MapSnapshot& map) {
   j["floor"] = {{"plane", map.floor.plane}, {"height_m", map.floor.height_m}};
   j["planes"] = nlohmann::json::array();
   for (const PlaneLandmark& p : map.planes) {
+    if (!p.active()) continue;  // duplicates folded into another plane
     nlohmann::json jp = {{"id", p.id},
                          {"revision", p.revision},
                          {"source_agent", p.source_agent},
@@ -99,7 +100,8 @@ bool writeMapSvg(const std::string& path, const MapSnapshot& map) {
   };
   for (const Keyframe& k : map.keyframes) grow(k.T_map_keyframe.translation());
   for (const PlaneLandmark& p : map.planes)
-    for (const Segment& s : p.segments_map) grow(s.a), grow(s.b);
+    if (p.active())
+      for (const Segment& s : p.segments_map) grow(s.a), grow(s.b);
   if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
   const double margin = 1.0, scale = 40.0;  // metres, pixels per metre
   lo -= Eigen::Vector2d::Constant(margin);
@@ -126,8 +128,9 @@ bool writeMapSvg(const std::string& path, const MapSnapshot& map) {
         << "\" font-size=\"12\">room " << r.id << "</text>\n";
   }
   for (const PlaneLandmark& p : map.planes)
-    for (const Segment& s : p.segments_map)
-      out << "<line x1=\"" << X(s.a) << "\" y1=\"" << Y(s.a) << "\" x2=\"" << X(s.b)
+    if (p.active())
+      for (const Segment& s : p.segments_map)
+        out << "<line x1=\"" << X(s.a) << "\" y1=\"" << Y(s.a) << "\" x2=\"" << X(s.b)
           << "\" y2=\"" << Y(s.b) << "\" stroke=\"black\" stroke-width=\"3\"/>\n";
   out << "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\" points=\"";
   for (const Keyframe& k : map.keyframes)

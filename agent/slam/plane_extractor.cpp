@@ -182,40 +182,66 @@ std::vector<PlaneDetection> extractPlanes(const PointCloud& points,
       fit.plane.n = -fit.plane.n;
       fit.plane.d = -fit.plane.d;
     }
-
-    PlaneDetection det;
-    det.plane_keyframe = fit.plane;
-    det.centroid_keyframe = fit.centroid;
-    std::vector<int> kept;
     const double nz = std::abs(fit.plane.n.z());
+    std::vector<PlaneDetection> found;
     if (nz < sin_tol) {
-      det.kind = PlaneKind::kVertical;
-      det.segments_keyframe = splitIntoSegments(points, inliers, fit.plane, config, kept);
-      double length = 0.0;
-      for (const Segment& s : det.segments_keyframe) length += (s.b - s.a).norm();
-      if (length < config.min_wall_length_m ||
-          static_cast<int>(kept.size()) < config.min_inliers_vertical)
-        kept.clear();
-    } else if (nz > cos_tol) {
+      // One infinite plane may cover separate walls: segments split at small gaps (doorways);
+      // groups of segments further apart than split_gap_m become separate detections.
+      std::vector<int> kept;
+      const std::vector<Segment> segments = splitIntoSegments(points, inliers, fit.plane, config, kept);
+      const Vector3 u = Vector3::UnitZ().cross(fit.plane.n).normalized();
+      size_t begin = 0;
+      for (size_t k = 1; k <= segments.size(); ++k) {
+        if (k < segments.size() && u.dot(segments[k].a - segments[k - 1].b) <= config.split_gap_m)
+          continue;
+        PlaneDetection det;
+        det.kind = PlaneKind::kVertical;
+        det.segments_keyframe.assign(segments.begin() + begin, segments.begin() + k);
+        const double lo = u.dot(segments[begin].a) - 1e-6, hi = u.dot(segments[k - 1].b) + 1e-6;
+        std::vector<int> group;
+        for (int i : kept) {
+          const double s = u.dot(points[i]);
+          if (s >= lo && s <= hi) group.push_back(i);
+        }
+        double length = 0.0;
+        for (const Segment& s : det.segments_keyframe) length += (s.b - s.a).norm();
+        begin = k;
+        if (length < config.min_wall_length_m ||
+            static_cast<int>(group.size()) < config.min_inliers_vertical)
+          continue;
+        const Fit group_fit = fitPlane(points, group);
+        det.plane_keyframe = group_fit.plane;
+        if (det.plane_keyframe.d < 0.0) {
+          det.plane_keyframe.n = -det.plane_keyframe.n;
+          det.plane_keyframe.d = -det.plane_keyframe.d;
+        }
+        det.centroid_keyframe = group_fit.centroid;
+        det.inliers = static_cast<int>(group.size());
+        det.covariance = fitCovariance(group_fit, points, group);
+        found.push_back(std::move(det));
+      }
+    } else if (nz > cos_tol && static_cast<int>(inliers.size()) >= config.min_inliers_horizontal) {
+      PlaneDetection det;
       det.kind = PlaneKind::kHorizontal;
-      if (static_cast<int>(inliers.size()) >= config.min_inliers_horizontal) kept = inliers;
+      det.plane_keyframe = fit.plane;
+      det.centroid_keyframe = fit.centroid;
       det.min_keyframe = det.max_keyframe = points[inliers.front()];
       for (int i : inliers) {
         det.min_keyframe = det.min_keyframe.cwiseMin(points[i]);
         det.max_keyframe = det.max_keyframe.cwiseMax(points[i]);
       }
+      det.inliers = static_cast<int>(inliers.size());
+      det.covariance = fitCovariance(fit, points, inliers);
+      found.push_back(std::move(det));
     }
 
-    // Points of this fit leave the pool whether or not it became a detection.
+    // Points of this fit leave the pool whether or not they became a detection.
     std::vector<char> used(points.size(), 0);
     for (int i : inliers) used[i] = 1;
     remaining.erase(std::remove_if(remaining.begin(), remaining.end(),
                                    [&](int i) { return used[i] != 0; }),
                     remaining.end());
-    if (kept.empty()) continue;
-    det.inliers = static_cast<int>(kept.size());
-    det.covariance = fitCovariance(fit, points, kept);
-    detections.push_back(std::move(det));
+    for (PlaneDetection& det : found) detections.push_back(std::move(det));
   }
   return detections;
 }

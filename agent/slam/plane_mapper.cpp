@@ -106,7 +106,7 @@ std::vector<int> PlaneMapper::integrate(const std::vector<PlaneDetection>& detec
     int best = -1;
     double best_e2 = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < taken.size(); ++i) {
-      if (taken[i]) continue;
+      if (taken[i] || !planes[i].active()) continue;
       const double e2 = gate(planes[i], candidate, centroid_map);
       if (e2 >= 0.0 && e2 < best_e2) {
         best_e2 = e2;
@@ -136,6 +136,40 @@ std::vector<int> PlaneMapper::integrate(const std::vector<PlaneDetection>& detec
     ids[k] = best;
   }
   return ids;
+}
+
+int PlaneMapper::mergeDuplicates(std::vector<PlaneLandmark>& planes,
+                                 std::vector<PlaneObservation>& observations) const {
+  int merged = 0;
+  for (size_t j = 0; j < planes.size(); ++j) {
+    PlaneLandmark& b = planes[j];
+    if (!b.active()) continue;
+    Vector3 centroid = 0.5 * (b.min_map + b.max_map);
+    if (b.kind == PlaneKind::kVertical) {
+      centroid.setZero();
+      for (const Segment& s : b.segments_map) centroid += 0.5 * (s.a + s.b);
+      centroid /= static_cast<double>(std::max<size_t>(1, b.segments_map.size()));
+    }
+    for (size_t i = 0; i < j; ++i) {
+      PlaneLandmark& a = planes[i];
+      if (!a.active() || gate(a, b, centroid) < 0.0) continue;
+      std::vector<Segment> all = a.segments_map;
+      all.insert(all.end(), b.segments_map.begin(), b.segments_map.end());
+      if (a.kind == PlaneKind::kVertical)
+        a.segments_map = segmentsFromIntervals(a.plane_map, wallIntervals(a.plane_map, all),
+                                               meanHeight(a.plane_map, a.segments_map));
+      a.min_map = a.min_map.cwiseMin(b.min_map);
+      a.max_map = a.max_map.cwiseMax(b.max_map);
+      a.observations += b.observations;
+      ++a.revision;
+      b.merged_into = a.id;
+      for (PlaneObservation& o : observations)
+        if (o.plane == b.id) o.plane = a.id;
+      ++merged;
+      break;
+    }
+  }
+  return merged;
 }
 
 }  // namespace sgraphs::slam

@@ -32,6 +32,12 @@ class PlaneMapper {
                              const Isometry3& T_map_keyframe,
                              std::vector<PlaneLandmark>& planes) const;
 
+  // Folds duplicates (planes that pass the gate against each other, e.g. created while the
+  // pose was still drifting) into the older plane and re-points their observations.
+  // Returns the number of planes merged.
+  int mergeDuplicates(std::vector<PlaneLandmark>& planes,
+                      std::vector<PlaneObservation>& observations) const;
+
   // Squared normalised error between a landmark and a candidate in the map frame, or a
   // negative value if kinds differ or the extents do not overlap.
   double gate(const PlaneLandmark& landmark, const PlaneLandmark& candidate,

@@ -38,14 +38,17 @@ bool between(const Plane& a, const Plane& b, const Vector3& p) {
   return a.signedDistance(p) > 0.0 && b.signedDistance(p) > 0.0;
 }
 
-// A wall parallel to the pair, strictly between them and covering half their overlap means
-// the pair spans two rooms: that is not free space.
+// A wall parallel to the pair, strictly between them and covering most of their overlap
+// means the pair spans two rooms: that is not free space. (Most, not some: clutter faces
+// between a room's walls must not hide the room.)
 bool blocked(const std::vector<PlaneLandmark>& planes, const PlaneLandmark& a,
              const PlaneLandmark& b, const WallPair& pair, double cos_tol) {
   const Vector3 u = alongWall(a.plane_map);
-  const double needed = 0.5 * (pair.span_hi - pair.span_lo);
+  const double needed = 0.7 * (pair.span_hi - pair.span_lo);
   for (const PlaneLandmark& k : planes) {
-    if (k.id == a.id || k.id == b.id || k.kind != PlaneKind::kVertical) continue;
+    if (k.id == a.id || k.id == b.id || k.kind != PlaneKind::kVertical || !k.active() ||
+        k.segments_map.empty())
+      continue;
     if (std::abs(k.plane_map.n.dot(a.plane_map.n)) < cos_tol) continue;
     const Vector3 mid = midpointOf(k);
     if (a.plane_map.signedDistance(mid) < 0.1 || b.plane_map.signedDistance(mid) < 0.1) continue;
@@ -73,10 +76,12 @@ std::vector<WallPair> findWallPairs(const std::vector<PlaneLandmark>& planes,
   std::vector<WallPair> pairs;
   for (size_t i = 0; i < planes.size(); ++i) {
     const PlaneLandmark& a = planes[i];
-    if (a.kind != PlaneKind::kVertical || totalLength(a) < config.min_wall_overlap_m) continue;
+    if (a.kind != PlaneKind::kVertical || !a.active() || a.segments_map.empty() ||
+        totalLength(a) < config.min_wall_overlap_m)
+      continue;
     for (size_t j = i + 1; j < planes.size(); ++j) {
       const PlaneLandmark& b = planes[j];
-      if (b.kind != PlaneKind::kVertical) continue;
+      if (b.kind != PlaneKind::kVertical || !b.active() || b.segments_map.empty()) continue;
       if (a.plane_map.n.dot(b.plane_map.n) > -cos_tol) continue;  // must face each other
       const double w_ab = a.plane_map.signedDistance(midpointOf(b));
       const double w_ba = b.plane_map.signedDistance(midpointOf(a));
@@ -87,17 +92,13 @@ std::vector<WallPair> findWallPairs(const std::vector<PlaneLandmark>& planes,
       pair.width_m = 0.5 * (w_ab + w_ba);
       if (pair.width_m < config.min_corridor_width_m || pair.width_m > config.max_room_width_m)
         continue;
-      // Overlap of the two walls along a's direction (b's direction is the opposite).
-      double best = 0.0;
-      for (const auto& [a0, a1] : wallIntervals(a.plane_map, a.segments_map))
-        for (const auto& [b0, b1] : wallIntervals(a.plane_map, b.segments_map)) {
-          const double lo = std::max(a0, b0), hi = std::min(a1, b1);
-          if (hi - lo > best) {
-            best = hi - lo;
-            pair.span_lo = lo;
-            pair.span_hi = hi;
-          }
-        }
+      // Overlap of the two walls' hulls along a's direction (b's direction is the opposite);
+      // hulls, because a doorway splits a wall into pieces.
+      const auto ia = wallIntervals(a.plane_map, a.segments_map);
+      const auto ib = wallIntervals(a.plane_map, b.segments_map);
+      pair.span_lo = std::max(ia.front().first, ib.front().first);
+      pair.span_hi = std::min(ia.back().second, ib.back().second);
+      const double best = pair.span_hi - pair.span_lo;
       if (best < config.min_wall_overlap_m) continue;
       const Vector3 u = alongWall(a.plane_map);
       for (const Vector3& p : keyframes) {

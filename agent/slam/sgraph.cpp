@@ -89,7 +89,7 @@ void SGraph::associatePlanes(const Keyframe& keyframe,
 void SGraph::updateFloor() {
   int best = -1;
   for (const PlaneLandmark& p : planes_)
-    if (p.kind == PlaneKind::kHorizontal && p.plane_map.n.z() > 0.0 &&
+    if (p.active() && p.kind == PlaneKind::kHorizontal && p.plane_map.n.z() > 0.0 &&
         (best < 0 || p.observations > planes_[best].observations))
       best = p.id;
   floor_.plane = best;
@@ -167,6 +167,7 @@ void SGraph::applyOptimisation(const BackendResult& result) {
       ++planes_[i].revision;
     planes_[i].plane_map = result.planes_map[i];
   }
+  plane_mapper_.mergeDuplicates(planes_, observations_);
   updateFloor();
 }
 

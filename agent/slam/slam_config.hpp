@@ -21,6 +21,8 @@ struct PlaneExtractorConfig {
   int min_inliers_horizontal = 300;     // floor/ceiling need more (they are large and flat)
   double axis_tolerance_deg = 10.0;     // normal within this of vertical/horizontal
   double cluster_gap_m = 0.5;           // gap along a wall that splits it into segments
+  double split_gap_m = 1.6;             // wider gaps (more than a doorway) split the plane into
+                                        // separate detections: walls across a corridor
   int min_segment_points = 15;          // segments with fewer points are noise
   double min_wall_length_m = 0.6;       // a wall detection spans at least this (total)
   unsigned random_seed = 7;             // RANSAC is seeded: replays are deterministic

@@ -85,8 +85,12 @@ RoomMetrics evaluateRooms(const sim::GroundTruth& gt, const sim::GtRobot& robot,
       gt_in_map[g] = 1;
       const bool visited = std::find(robot.rooms_visited.begin(), robot.rooms_visited.end(),
                                      gt.rooms[g].name) != robot.rooms_visited.end();
-      if (own && visited)
-        candidates.push_back({centreError(gt.rooms[g], centre_world), {static_cast<int>(r), g}});
+      // Own detections may match any true room (a corridor walked along is not a phantom even
+      // if the scenario does not list it as visited); recall counts the visited ones.
+      if (own) {
+        const double error = centreError(gt.rooms[g], centre_world);
+        candidates.push_back({visited ? error : error + 1e3, {static_cast<int>(r), g}});
+      }
     }
   }
   std::sort(candidates.begin(), candidates.end());
@@ -95,15 +99,17 @@ RoomMetrics evaluateRooms(const sim::GroundTruth& gt, const sim::GtRobot& robot,
     const auto [r, g] = pair;
     if (room_taken[r] || gt_taken[g]) continue;
     room_taken[r] = gt_taken[g] = 1;
-    m.matches.push_back({map.rooms[r].id, gt.rooms[g].name, error});
-    m.room_centre_error_m += error;
-    m.room_centre_error_max_m = std::max(m.room_centre_error_max_m, error);
+    const double e = error >= 1e3 ? error - 1e3 : error;
+    m.matches.push_back({map.rooms[r].id, gt.rooms[g].name, e});
+    m.room_centre_error_m += e;
+    m.room_centre_error_max_m = std::max(m.room_centre_error_max_m, e);
+    if (error < 1e3) ++m.own_matched_visited;
   }
   m.own_matched = static_cast<int>(m.matches.size());
   m.rooms_in_map = static_cast<int>(std::count(gt_in_map.begin(), gt_in_map.end(), 1));
   if (!m.matches.empty()) m.room_centre_error_m /= static_cast<double>(m.matches.size());
   m.rooms_precision = m.own_detections > 0 ? double(m.own_matched) / m.own_detections : 0.0;
-  m.rooms_recall = m.rooms_visited > 0 ? double(m.own_matched) / m.rooms_visited : 0.0;
+  m.rooms_recall = m.rooms_visited > 0 ? double(m.own_matched_visited) / m.rooms_visited : 0.0;
   return m;
 }
 

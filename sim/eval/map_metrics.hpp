@@ -48,7 +48,8 @@ struct RoomMetrics {
   int rooms_in_map = 0;              // GT rooms matched by any room of the map (own or imported)
   int rooms_imported = 0;
   int own_detections = 0;
-  int own_matched = 0;               // own detections matched one-to-one with a visited room
+  int own_matched = 0;               // own detections matched one-to-one with a true room
+  int own_matched_visited = 0;       // ... of which with a room the robot visited
   double rooms_precision = 0.0;
   double rooms_recall = 0.0;
   double room_centre_error_m = 0.0;  // mean over own matches
@@ -57,7 +58,9 @@ struct RoomMetrics {
 };
 
 // A map room matches a GT room when its centre (in the world) lies inside the room's interior
-// footprint; each GT room takes at most one own detection (a duplicate is a phantom). The
+// footprint; each GT room takes at most one own detection (a duplicate is a phantom).
+// Precision: own detections matched / own detections; recall: visited rooms matched / visited
+// rooms (visited rooms are preferred when a detection could match several). The
 // centre error is the 2-D distance, across the axis only for a corridor (its along-axis centre
 // depends on how much of it was seen).
 RoomMetrics evaluateRooms(const sim::GroundTruth& gt, const sim::GtRobot& robot,

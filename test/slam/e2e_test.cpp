@@ -30,6 +30,12 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
                                     ("slam_e2e_" + c.robot + "_" + std::to_string(c.seed));
   std::filesystem::create_directories(dir);
   std::string error;
+  // Ground truth as sgraphs-sim export lays it out (DIR/world.yaml, DIR/<robot>/groundtruth.tum)
+  // so that a failing run can be inspected with sgraphs-eval.
+  ASSERT_TRUE(sim::writeWorldYaml(gt, (dir / "world.yaml").string(), &error)) << error;
+  std::filesystem::create_directories(dir / c.robot);
+  ASSERT_TRUE(sim::writeTum(sim::groundTruthTrajectory(simulation, c.robot),
+                            (dir / c.robot / "groundtruth.tum").string(), &error)) << error;
   ASSERT_TRUE(sim::writeTum(sim::groundTruthTrajectory(simulation, c.robot),
                             (dir / "groundtruth.tum").string(), &error)) << error;
 
