@@ -14,7 +14,8 @@ add_library(sgraphs_sim
   svg.cpp)
 target_link_libraries(sgraphs_sim PUBLIC sgraphs_common yaml-cpp)
 # Scenario NAMEs resolve under the source tree by default (or $SGRAPHS_SCENARIO_DIR).
-target_compile_definitions(sgraphs_sim PRIVATE SGRAPHS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(sgraphs_sim PRIVATE SGRAPHS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SGRAPHS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 sgraphs_warnings(sgraphs_sim)
 
 find_package(CLI11 QUIET CONFIG)
@@ -25,13 +26,16 @@ if(TARGET CLI11::CLI11)
 endif()
 sgraphs_warnings(sgraphs-sim)
 
-# The OctoMap world (real buildings as occupancy octrees) is optional and kept apart.
+# Real buildings as OctoMap occupancy octrees (world.octree in a scenario), when available.
 find_package(octomap QUIET)
 if(octomap_FOUND)
-  add_library(sgraphs_sim_octree octree_world.cpp)
-  target_include_directories(sgraphs_sim_octree SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
-  target_link_libraries(sgraphs_sim_octree PUBLIC sgraphs_common ${OCTOMAP_LIBRARIES})
-  sgraphs_warnings(sgraphs_sim_octree)
+  target_sources(sgraphs_sim PRIVATE octree_world.cpp)
+  target_include_directories(sgraphs_sim SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(sgraphs_sim PUBLIC ${OCTOMAP_LIBRARIES})
+  target_compile_definitions(sgraphs_sim PUBLIC SGRAPHS_SIM_OCTOMAP)
+  # Marker target: tests and benchmarks of the octree world build only when it exists.
+  add_library(sgraphs_sim_octree INTERFACE)
+  target_link_libraries(sgraphs_sim_octree INTERFACE sgraphs_sim)
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt)

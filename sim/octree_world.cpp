@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 namespace sgraphs::sim {
@@ -31,6 +32,22 @@ bool OctreeWorld::isOccupied(const Vector3& p) const {
 bool OctreeWorld::isKnownFree(const Vector3& p) const {
   const octomap::OcTreeNode* n = tree_->search(p.x(), p.y(), p.z());
   return n && !tree_->isNodeOccupied(n);
+}
+
+std::vector<Eigen::Vector2d> OctreeWorld::occupiedFootprint(double z0, double z1) const {
+  const double res = tree_->getResolution();
+  std::set<std::pair<long, long>> cells;
+  for (auto it = tree_->begin_leafs(); it != tree_->end_leafs(); ++it) {
+    if (!tree_->isNodeOccupied(*it) || it.getZ() + 0.5 * it.getSize() < z0 || it.getZ() - 0.5 * it.getSize() > z1) continue;
+    const double half = 0.5 * it.getSize();
+    for (double x = it.getX() - half + 0.5 * res; x < it.getX() + half; x += res)
+      for (double y = it.getY() - half + 0.5 * res; y < it.getY() + half; y += res)
+        cells.insert({std::lround(std::floor(x / res)), std::lround(std::floor(y / res))});
+  }
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(cells.size());
+  for (const auto& [i, j] : cells) out.emplace_back((i + 0.5) * res, (j + 0.5) * res);
+  return out;
 }
 
 std::optional<RayHit> OctreeWorld::raycast(const Vector3& o, const Vector3& d, double max_range) const {

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -30,6 +31,9 @@ class OctreeWorld final : public World {
   Eigen::AlignedBox3d bounds() const;      // of the known (free or occupied) space
   bool isOccupied(const Vector3& p) const;
   bool isKnownFree(const Vector3& p) const;
+  // Centres (xy) of the resolution-sized columns holding an occupied voxel between z0 and z1:
+  // a floor plan for drawing.
+  std::vector<Eigen::Vector2d> occupiedFootprint(double z0, double z1) const;
 
  private:
   std::unique_ptr<octomap::OcTree> tree_;

@@ -12,6 +12,9 @@
 #ifndef SGRAPHS_SOURCE_DIR
 #define SGRAPHS_SOURCE_DIR "."
 #endif
+#ifndef SGRAPHS_SHARED_DATA_DIR
+#define SGRAPHS_SHARED_DATA_DIR SGRAPHS_SOURCE_DIR "/../shared/data"
+#endif
 
 namespace sgraphs::sim {
 namespace {
@@ -138,7 +141,7 @@ SpaceSpec parseSpace(const Parser& p, const YAML::Node& node, const std::string&
 }
 
 RobotSpec parseRobot(const Parser& p, const YAML::Node& node, const std::string& where) {
-  p.checkKeys(node, where, {"name", "start", "rooms", "speed", "turn_rate_deg", "sensor_height",
+  p.checkKeys(node, where, {"name", "start", "rooms", "waypoints", "speed", "turn_rate_deg", "sensor_height",
                             "lidar", "odometry"});
   RobotSpec r;
   r.name = p.get<std::string>(node, "name", where);
@@ -147,8 +150,17 @@ RobotSpec parseRobot(const Parser& p, const YAML::Node& node, const std::string&
   p.checkKeys(start, at + ".start", {"position", "yaw_deg"});
   r.start = p.vec2(start, "position", at + ".start");
   r.start_yaw = p.getOr<double>(start, "yaw_deg", at + ".start", 0.0) * M_PI / 180.0;
-  r.rooms = p.get<std::vector<std::string>>(node, "rooms", at);
-  if (r.rooms.empty()) p.fail(at + ".rooms", "must name at least one room");
+  if (node["waypoints"]) {
+    if (node["rooms"]) p.fail(at, "give either 'rooms' or 'waypoints', not both");
+    for (const auto& w : p.get<std::vector<std::vector<double>>>(node, "waypoints", at)) {
+      if (w.size() != 2) p.fail(at + ".waypoints", "expected [x, y] per waypoint");
+      r.waypoints.emplace_back(w[0], w[1]);
+    }
+    if (r.waypoints.empty()) p.fail(at + ".waypoints", "must list at least one waypoint");
+  } else {
+    r.rooms = p.get<std::vector<std::string>>(node, "rooms", at);
+    if (r.rooms.empty()) p.fail(at + ".rooms", "must name at least one room");
+  }
   r.speed = p.positive(node, "speed", at, r.speed);
   r.turn_rate = p.positive(node, "turn_rate_deg", at, r.turn_rate * 180.0 / M_PI) * M_PI / 180.0;
   r.sensor_height = p.positive(node, "sensor_height", at, r.sensor_height);
@@ -190,6 +202,20 @@ void checkOverlaps(const Parser& p, const Scenario& s) {
       }
     }
   }
+}
+
+// An octree file: absolute, else beside the scenario file, else under $SGRAPHS_SHARED_DATA or
+// the shared data directory next to the source tree.
+std::string resolveDataPath(const Parser& p, const std::string& file, const std::string& scenario_file) {
+  std::vector<fs::path> tried{fs::path(file)};
+  if (fs::path(file).is_relative()) {
+    tried = {fs::path(scenario_file).parent_path() / file};
+    if (const char* dir = std::getenv("SGRAPHS_SHARED_DATA")) tried.push_back(fs::path(dir) / file);
+    tried.push_back(fs::path(SGRAPHS_SHARED_DATA_DIR) / file);
+  }
+  for (const auto& path : tried)
+    if (fs::is_regular_file(path)) return path.string();
+  p.fail("world.octree", "file '" + file + "' not found");
 }
 
 }  // namespace
@@ -246,7 +272,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   } catch (const YAML::Exception& e) {
     p.fail("yaml", e.what());
   }
-  p.checkKeys(root, "top level", {"name", "description", "building", "rooms", "corridors", "robots"});
+  p.checkKeys(root, "top level", {"name", "description", "building", "world", "rooms", "corridors", "robots"});
   Scenario s;
   s.source = source_name;
   s.name = p.get<std::string>(root, "name", "top level");
@@ -263,9 +289,16 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   bs.door_width = p.positive(b, "door_width", "building", bs.door_width);
   if (bs.door_height > bs.ceiling_height) p.fail("building.door_height", "is above the ceiling");
 
-  const YAML::Node rooms = p.require(root, "rooms", "top level");
-  if (!rooms.IsSequence() || rooms.size() == 0) p.fail("rooms", "expected a non-empty list");
-  for (std::size_t i = 0; i < rooms.size(); ++i)
+  if (root["world"]) {
+    p.checkKeys(root["world"], "world", {"octree"});
+    s.octree_file = resolveDataPath(p, p.get<std::string>(root["world"], "octree", "world"), source_name);
+  }
+  // A box building needs rooms; an octree world has none (robots then follow waypoints).
+  const YAML::Node rooms = s.octree_file.empty() ? p.require(root, "rooms", "top level") : root["rooms"];
+  if (rooms && !rooms.IsSequence()) p.fail("rooms", "expected a list");
+  if (s.octree_file.empty() && rooms.size() == 0) p.fail("rooms", "expected a non-empty list");
+  if (!s.octree_file.empty() && rooms && rooms.size() > 0) p.fail("rooms", "an octree world has no rooms of its own");
+  for (std::size_t i = 0; rooms && i < rooms.size(); ++i)
     s.spaces.push_back(parseSpace(p, rooms[i], "rooms[" + std::to_string(i) + "]", SpaceKind::Room, bs));
   if (root["corridors"]) {
     const YAML::Node corridors = root["corridors"];
@@ -285,6 +318,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   for (std::size_t i = 0; i < robots.size(); ++i) {
     RobotSpec r = parseRobot(p, robots[i], "robots[" + std::to_string(i) + "]");
     if (!robot_names.insert(r.name).second) p.fail("robots", "name '" + r.name + "' is used twice");
+    if (!s.octree_file.empty() && r.waypoints.empty())
+      p.fail("robots (" + r.name + ")", "an octree world has no rooms: give 'waypoints'");
     for (const auto& room : r.rooms) {
       const SpaceSpec* sp = s.findSpace(room);
       if (!sp) p.fail("robots (" + r.name + ").rooms", "unknown room '" + room + "'");

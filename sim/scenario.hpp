@@ -66,7 +66,8 @@ struct RobotSpec {
   std::string name;
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  // m, world xy of the start
   double start_yaw = 0.0;                           // rad
-  std::vector<std::string> rooms;                   // rooms to walk through, in order
+  std::vector<std::string> rooms;                   // rooms to walk through, in order, or
+  std::vector<Eigen::Vector2d> waypoints;           // m: an explicit path (e.g. in an octree world)
   double speed = 0.8;                               // m/s
   double turn_rate = 0.8;                           // rad/s, turns in place
   double sensor_height = 0.6;                       // m above the floor
@@ -78,6 +79,7 @@ struct Scenario {
   std::string name;
   std::string source;  // file it was read from (for messages)
   BuildingSpec building;
+  std::string octree_file;        // world.octree: a real building as an OctoMap .bt (no rooms)
   std::vector<SpaceSpec> spaces;  // rooms and corridors
   std::vector<RobotSpec> robots;
 

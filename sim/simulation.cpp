@@ -2,12 +2,27 @@
 
 #include "sim/odometry.hpp"
 #include "sim/rng.hpp"
+#ifdef SGRAPHS_SIM_OCTOMAP
+#include "sim/octree_world.hpp"
+#endif
 
 namespace sgraphs::sim {
 
 Simulation::Simulation(Scenario scenario, std::uint64_t seed, const std::string& only_robot)
     : scenario_(std::move(scenario)), seed_(seed), building_(buildBuilding(scenario_)) {
-  world_ = std::make_unique<BoxWorld>(building_);
+  if (scenario_.octree_file.empty()) {
+    world_ = std::make_unique<BoxWorld>(building_);
+  } else {
+#ifdef SGRAPHS_SIM_OCTOMAP
+    try {
+      world_ = std::make_unique<OctreeWorld>(scenario_.octree_file);
+    } catch (const std::runtime_error& e) {
+      throw ScenarioError(scenario_.source + ": world.octree: " + e.what());
+    }
+#else
+    throw ScenarioError(scenario_.source + ": world.octree: this build has no OctoMap support");
+#endif
+  }
   if (!only_robot.empty() && !scenario_.findRobot(only_robot)) {
     std::string names;
     for (const auto& r : scenario_.robots) names += (names.empty() ? "" : ", ") + r.name;
@@ -17,7 +32,8 @@ Simulation::Simulation(Scenario scenario, std::uint64_t seed, const std::string&
     if (!only_robot.empty() && spec.name != only_robot) continue;
     RobotRun run;
     run.spec = spec;
-    run.route = planRoute(building_, spec, scenario_.source);
+    run.route = spec.waypoints.empty() ? planRoute(building_, spec, scenario_.source)
+                                       : planWaypointRoute(*world_, building_, spec, scenario_.source);
     run.lidar = lidarModel(spec.lidar);
     run.T_world_sensor = sampleTrajectory(run.route, spec, building_.floorZ(), kFrameRateHz);
     run.T_world_odom = run.T_world_sensor.front();

@@ -49,18 +49,19 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   std::uint64_t seed() const { return seed_; }
   const Building& building() const { return building_; }
-  const World& world() const { return *world_; }
+  const World& world() const { return *world_; }  // boxes, or the scenario's octree
   const std::vector<RobotRun>& robots() const { return robots_; }
   const RobotRun* robot(const std::string& name) const;
 
   // The scan of one frame, in the sensor frame; the same for the same (seed, robot, index).
+  // Const and without shared mutable state: safe to call from several threads.
   Scan scan(const RobotRun& robot, std::size_t index) const;
 
  private:
   Scenario scenario_;
   std::uint64_t seed_;
   Building building_;
-  std::unique_ptr<BoxWorld> world_;
+  std::unique_ptr<World> world_;
   std::vector<RobotRun> robots_;
 };
 

@@ -3,6 +3,10 @@
 #include <cstdio>
 #include <sstream>
 
+#ifdef SGRAPHS_SIM_OCTOMAP
+#include "sim/octree_world.hpp"
+#endif
+
 namespace sgraphs::sim {
 namespace {
 
@@ -20,12 +24,30 @@ std::string num(double v) {
 
 std::string renderSvg(const Simulation& sim) {
   const Building& b = sim.building();
-  Eigen::Vector2d lo = b.boxes.empty() ? Eigen::Vector2d(0, 0) : Eigen::Vector2d(b.boxes[0].min.head<2>());
-  Eigen::Vector2d hi = lo;
-  for (const auto& box : b.boxes) {
+  // Obstacles seen from above: the building's boxes, or an octree's occupied columns.
+  std::vector<Box> boxes = b.boxes;
+#ifdef SGRAPHS_SIM_OCTOMAP
+  if (const auto* octree = dynamic_cast<const OctreeWorld*>(&sim.world())) {
+    const double half = 0.5 * octree->resolution();
+    for (const auto& c : octree->occupiedFootprint(b.floorZ() + 0.3, b.floorZ() + 1.8)) {
+      Box box;
+      box.min = Vector3(c.x() - half, c.y() - half, b.floorZ());
+      box.max = Vector3(c.x() + half, c.y() + half, b.floorZ() + 1.0);
+      boxes.push_back(box);
+    }
+  }
+#endif
+  Eigen::Vector2d lo(0, 0), hi(0, 0);
+  if (!boxes.empty()) lo = hi = boxes[0].min.head<2>();
+  for (const auto& box : boxes) {
     lo = lo.cwiseMin(box.min.head<2>());
     hi = hi.cwiseMax(box.max.head<2>());
   }
+  for (const auto& run : sim.robots())
+    for (const auto& T : run.T_world_sensor) {
+      lo = lo.cwiseMin(T.translation().head<2>());
+      hi = hi.cwiseMax(T.translation().head<2>());
+    }
   const double scale = 20.0, margin = 1.0;  // px per m, m
   const Eigen::Vector2d size = (hi - lo) + Eigen::Vector2d::Constant(2 * margin);
   // World y points up; SVG y points down.
@@ -41,7 +63,7 @@ std::string renderSvg(const Simulation& sim) {
       << num((sp.spec.max - sp.spec.min).x() * scale) << "\" height=\"" << num((sp.spec.max - sp.spec.min).y() * scale)
       << "\" fill=\"" << fill << "\"/>\n";
   }
-  for (const auto& box : b.boxes) {
+  for (const auto& box : boxes) {
     if (box.min.z() > b.floorZ() + b.spec.door_height - 1e-6) continue;  // lintels
     const char* fill = box.surface == Surface::Wall ? "#333333" : box.surface == Surface::Pillar ? "#777777" : "#b09060";
     s << "<rect x=\"" << X(box.min.x()) << "\" y=\"" << Y(box.max.y()) << "\" width=\""

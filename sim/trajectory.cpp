@@ -189,6 +189,46 @@ Route planRoute(const Building& b, const RobotSpec& robot, const std::string& so
   return route;
 }
 
+Route planWaypointRoute(const World& world, const Building& b, const RobotSpec& robot,
+                        const std::string& source) {
+  const std::string who = source + ": robots (" + robot.name + ")";
+  Route route;
+  route.waypoints.push_back(robot.start);
+  for (const auto& w : robot.waypoints) route.waypoints.push_back(w);
+  // Blocked: something within the robot's radius at knee or chest height (or, in a box
+  // building, the point inside a box, where rays would start inside and see nothing).
+  auto blocked = [&](const Eigen::Vector2d& p) {
+    if (!b.boxes.empty() && !b.isFree(p, kRobotRadius - 0.05)) return true;
+    for (const double h : {0.3, 1.0}) {
+      const Vector3 o(p.x(), p.y(), b.floorZ() + h);
+      for (int k = 0; k < 8; ++k) {
+        const double a = k * M_PI / 4.0;
+        if (world.raycast(o, Vector3(std::cos(a), std::sin(a), 0.0), kRobotRadius - 0.05)) return true;
+      }
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < route.waypoints.size(); ++i) {
+    if (blocked(route.waypoints[i]))
+      throw ScenarioError(who + (i == 0 ? ".start" : ".waypoints[" + std::to_string(i - 1) + "]") + ": waypoint " +
+                          xy(route.waypoints[i]) + " is inside a wall or obstacle");
+  }
+  for (std::size_t i = 0; i + 1 < route.waypoints.size(); ++i) {
+    const Eigen::Vector2d a = route.waypoints[i], d = route.waypoints[i + 1] - a;
+    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / 0.1)));
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Vector2d p = a + d * (static_cast<double>(k) / n);
+      if (blocked(p)) throw ScenarioError(who + ": path passes through a wall or obstacle at " + xy(p));
+      const int sp = b.spaceAt(p);
+      if (sp >= 0 && b.spaces[sp].spec.kind == SpaceKind::Room &&
+          std::find(route.rooms_visited.begin(), route.rooms_visited.end(), b.spaces[sp].spec.name) ==
+              route.rooms_visited.end())
+        route.rooms_visited.push_back(b.spaces[sp].spec.name);
+    }
+  }
+  return route;
+}
+
 std::vector<Isometry3> sampleTrajectory(const Route& route, const RobotSpec& robot, double floor_z,
                                         double rate_hz) {
   // Piecewise motion: turn in place towards the next waypoint, then walk straight to it.

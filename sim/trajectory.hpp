@@ -9,6 +9,7 @@
 #include "common/geometry.hpp"
 #include "sim/building.hpp"
 #include "sim/scenario.hpp"
+#include "sim/world.hpp"
 
 namespace sgraphs::sim {
 
@@ -22,6 +23,12 @@ constexpr double kRobotRadius = 0.3;  // m: paths keep this far from walls and c
 // Throws ScenarioError: start outside every space or inside a wall/clutter, an assigned room
 // that cannot be reached through doors, a path that would hit a wall or clutter.
 Route planRoute(const Building& building, const RobotSpec& robot, const std::string& source);
+
+// A robot with explicit waypoints: straight lines from the start through each waypoint. The
+// clearance is checked against the world itself (short horizontal rays around each point of
+// the path), so this works in any World, e.g. a real building's octree. Throws ScenarioError.
+Route planWaypointRoute(const World& world, const Building& building, const RobotSpec& robot,
+                        const std::string& source);
 
 // Ground-truth sensor poses T_world_sensor at t = k / rate_hz, k = 0 .. until the route ends.
 std::vector<Isometry3> sampleTrajectory(const Route& route, const RobotSpec& robot, double floor_z,

@@ -9,5 +9,5 @@ if(TARGET sgraphs-sim)
 endif()
 
 if(TARGET sgraphs_sim_octree)
-  sgraphs_add_test(sim_octree_test SOURCES octree_world_test.cpp LIBS sgraphs_sim sgraphs_sim_octree LABELS unit)
+  sgraphs_add_test(sim_octree_test SOURCES octree_world_test.cpp LIBS sgraphs_sim_octree LABELS unit)
 endif()

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "sim/lidar.hpp"
+#include "sim/ground_truth.hpp"
 #include "sim/octree_world.hpp"
+#include "sim/sensor_source.hpp"
+#include "sim/simulation.hpp"
 
 namespace sgraphs::sim {
 namespace {
@@ -82,6 +85,55 @@ TEST(OctreeWorld, Vlp16ScanOfTheRealBuildingLandsOnOccupiedVoxels) {
   }
   EXPECT_GT(on_voxels, 0.99 * scan.points_sensor.size());
   EXPECT_THROW(OctreeWorld("/nonexistent.bt"), std::runtime_error);
+}
+
+TEST(OctreeWorld, Fr079ScenarioWalksTheRealCorridor) {
+  const Simulation sim(loadScenario("fr079_corridor"), 2);
+  ASSERT_NE(dynamic_cast<const OctreeWorld*>(&sim.world()), nullptr);
+  const GroundTruth gt = groundTruthOf(sim);
+  EXPECT_TRUE(gt.rooms.empty());  // a real building: no room ground truth
+  ASSERT_EQ(gt.robots.size(), 2u);
+  const auto& world = dynamic_cast<const OctreeWorld&>(sim.world());
+  for (const auto& run : sim.robots()) {
+    EXPECT_GT(run.duration_s(), 40.0);
+    const std::size_t k = run.frames() / 2;
+    const Scan scan = sim.scan(run, k);
+    EXPECT_GT(scan.points_sensor.size(), 8000u) << run.spec.name;
+    std::size_t near_voxels = 0;
+    for (std::size_t i = 0; i < scan.points_sensor.size(); i += 7) {
+      const Vector3 q = run.T_world_sensor[k] * scan.points_sensor[i];
+      bool on = false;  // within the range noise (3.5 sigma along the ray) of an occupied voxel
+      for (double t = -0.07; t < 0.0705 && !on; t += 0.01)
+        on = world.isOccupied(q + t * scan.points_sensor[i].normalized());
+      near_voxels += on;
+    }
+    EXPECT_GT(near_voxels, 0.95 * (scan.points_sensor.size() / 7)) << run.spec.name;
+  }
+  // The sim source plays it like any scenario.
+  auto source = makeSimSource("fr079_corridor", 2, "b");
+  const auto frame = source->next();
+  ASSERT_TRUE(frame);
+  EXPECT_GT(source->scan(*frame).size(), 8000u);
+}
+
+TEST(OctreeWorld, AWaypointInsideARealWallIsReported) {
+  const std::string yaml = R"(
+name: fr079_bad
+world: {octree: building_fr079/geb079.bt}
+building: {floor_z: -0.2, ceiling_height: 2.9}
+robots:
+  - {name: a, start: {position: [-5.0, -0.15], yaw_deg: 0}, waypoints: [[5.0, -0.15], [5.0, 1.3]]}
+)";
+  try {
+    Simulation sim(parseScenario(yaml, std::string(SGRAPHS_SOURCE_DIR) + "/configs/scenarios/x.yaml"), 1);
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("robots (a).waypoints[1]: waypoint (5, 1.3) is inside a wall or obstacle"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(parseScenario("name: x\nworld: {octree: nothing_here.bt}\nbuilding: {}\nrobots: []\n", "x.yaml"),
+               ScenarioError);
 }
 
 }  // namespace

@@ -89,6 +89,12 @@ TEST(Scenario, EachKindOfMistakeFailsWithItsMessage) {
       {"bad side", replaced(kGood, "doors: [east]", "doors: [up]"), "side 'up' is not one of"},
       {"bad type", replaced(kGood, "max: [5, 4]", "max: [5, four]"), "rooms[0] (A).max: has the wrong type"},
       {"bad lidar", replaced(kGood, "rooms: [A, B]}", "rooms: [A, B], lidar: vlp32}"), "'vlp32' is not one of vlp16, hdl64"},
+      {"waypoint inside a wall", replaced(kGood, "rooms: [A, B]", "waypoints: [[3.5, 2.9], [5.1, 3.5]]"),
+       "robots (r).waypoints[1]: waypoint (5.1, 3.5) is inside a wall or obstacle"},
+      {"path through a wall", replaced(kGood, "rooms: [A, B]", "waypoints: [[3.5, 2.9], [6.5, 2.9]]"),
+       "robots (r): path passes through a wall or obstacle at"},
+      {"rooms and waypoints", replaced(kGood, "rooms: [A, B]", "rooms: [A], waypoints: [[4.0, 2.0]]"),
+       "give either 'rooms' or 'waypoints'"},
       {"negative speed", replaced(kGood, "rooms: [A, B]}", "rooms: [A, B], speed: -1}"), "speed: must be positive"},
   };
   for (const auto& c : cases) {
