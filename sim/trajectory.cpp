@@ -42,7 +42,8 @@ struct Loop {
     return q;
   }
   // Waypoints walking from a to b along the boundary (both on it); full = once around.
-  void walk(const Eigen::Vector2d& a, const Eigen::Vector2d& b, bool full, std::vector<Eigen::Vector2d>& out) const {
+  // a and b by value: callers pass elements of `out`, which the pushes may reallocate.
+  void walk(const Eigen::Vector2d a, const Eigen::Vector2d b, bool full, std::vector<Eigen::Vector2d>& out) const {
     const double P = perimeter(), sa = coord(a);
     double ccw = std::fmod(coord(b) - sa + P, P);
     bool forward = true;
