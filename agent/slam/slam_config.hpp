@@ -35,9 +35,10 @@ struct PlaneMapperConfig {
   double sigma_angle_deg = 4.0;         // expected normal error of a detection in the map
   double sigma_distance_m = 0.10;       // expected offset error at the detection's centroid
   double max_mahalanobis = 2.0;         // gate on sqrt(e^T S^-1 e)
-  double min_overlap_m = 0.05;          // extents must overlap by this (collinear walls of
+  double min_overlap_m = 0.3;           // extents must overlap by this (collinear walls of
                                         // neighbouring rooms do not overlap: two planes)
-  double overlap_margin_m = 0.10;       // tolerance when intersecting extents
+  double overlap_margin_m = 0.0;        // tolerance when intersecting extents (a dividing
+                                        // wall is only 0.1-0.2 m thick: no slack here)
 };
 
 struct RoomDetectorConfig {
