@@ -88,7 +88,7 @@ TEST(PlaneExtractor, DoorwayGapSplitsOneInfinitePlaneIntoTwoSegments) {
 
 TEST(PlaneExtractor, SmallClutterIsNotAWall) {
   // A 0.3 m wide box face is below min_wall_length_m and min inliers.
-  const std::vector<Wall> walls = {{{0.0, 1.0}, {0.3, 1.0}, 0.0, 0.5}};
+  const std::vector<Wall> walls = {{{0.3, 1.0}, {0.0, 1.0}, 0.0, 0.5}};
   EXPECT_TRUE(detect(walls, {}, makePose(0.0, 0.0, kSensorHeight, 0.0)).empty());
 }
 
@@ -132,7 +132,7 @@ TEST(PlaneMapper, CollinearWallsOfNeighbouringRoomsStayTwoPlanes) {
 // (x 0..8) and x = 8 (y 2..10).
 std::vector<Wall> lJunction() {
   return {{{0.0, 0.0}, {10.0, 0.0}}, {{10.0, 0.0}, {10.0, 10.0}},
-          {{0.0, 2.0}, {8.0, 2.0}},  {{8.0, 2.0}, {8.0, 10.0}}};
+          {{8.0, 2.0}, {0.0, 2.0}},  {{8.0, 10.0}, {8.0, 2.0}}};
 }
 
 TEST(PlaneMapper, LShapedJunctionGivesFourWalls) {
@@ -266,18 +266,23 @@ TEST(SGraph, WalkThroughTwoRoomsWithDriftingOdometry) {
   graph.finish();
   ASSERT_GT(max_odom_error, 0.2);
   // The map frame is the first keyframe's odometry frame, which here equals the world frame.
-  double max_error = 0.0;
+  // In room a the walls seen from the start hold the pose; room b's walls are new landmarks
+  // behind a wall, so its along-x drift is only bounded, not removed.
+  double max_error_a = 0.0, max_error = 0.0;
   for (const Keyframe& k : graph.keyframes()) {
     const double x_true = 1.0 + (k.stamp_s / 0.1) * 0.05;
-    max_error = std::max(max_error, (k.T_map_keyframe.translation() - Vector3(x_true, 2.0, kSensorHeight)).norm());
+    const double e = (k.T_map_keyframe.translation() - Vector3(x_true, 2.0, kSensorHeight)).norm();
+    max_error = std::max(max_error, e);
+    if (x_true < 5.0) max_error_a = std::max(max_error_a, e);
   }
-  EXPECT_LT(max_error, 0.1);
+  EXPECT_LT(max_error_a, 0.05);
+  EXPECT_LT(max_error, 0.5 * max_odom_error);
   ASSERT_EQ(graph.rooms().size(), 2u);
   for (const Room& r : graph.rooms()) {
     EXPECT_EQ(r.kind, RoomKind::kFourWall);
-    const double expected_x = r.centre_map.x() < 5.0 ? 2.5 : 7.6;
-    EXPECT_NEAR(r.centre_map.x(), expected_x, 0.1);
-    EXPECT_NEAR(r.centre_map.y(), 2.0, 0.1);
+    const bool in_a = r.centre_map.x() < 5.0;
+    EXPECT_NEAR(r.centre_map.x(), in_a ? 2.5 : 7.6, in_a ? 0.05 : 0.15);
+    EXPECT_NEAR(r.centre_map.y(), 2.0, in_a ? 0.05 : 0.15);
     EXPECT_NEAR(r.centre_map.z(), 0.0, 0.05);  // on the floor vertex
     EXPECT_EQ(r.source_agent, "a");
   }

@@ -1,6 +1,8 @@
 // Synthetic clouds with known planes and rooms for the S-Graph unit tests: walls are vertical
 // rectangles (end points a, b, heights), sampled on a grid with Gaussian noise and expressed
-// in the sensor frame. No occlusion: each test places walls the sensor could see.
+// in the sensor frame. Walls are one-sided (a wall's visible face is to the left of a -> b,
+// as for a room listed counter-clockwise); there is no other occlusion, so each test places
+// walls the sensor could see.
 #pragma once
 
 #include <random>
@@ -34,6 +36,8 @@ inline PointCloud sampleScene(const std::vector<Wall>& walls, const std::vector<
   const Isometry3 T_sensor_world = T_world_sensor.inverse();
   PointCloud points;
   for (const Wall& w : walls) {
+    const Eigen::Vector2d ab = w.b - w.a, ap = T_world_sensor.translation().head<2>() - w.a;
+    if (ab.x() * ap.y() - ab.y() * ap.x() <= 0.0) continue;  // seen from behind
     const double length = (w.b - w.a).norm();
     for (double s = 0.0; s <= length; s += spacing_m)
       for (double z = w.z0; z <= w.z1; z += spacing_m) {
