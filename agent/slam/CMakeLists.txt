@@ -13,14 +13,9 @@ add_library(sgraphs_slam
   sgraph.cpp
   outputs.cpp)
 target_include_directories(sgraphs_slam PUBLIC ${PROJECT_SOURCE_DIR})
+# sgraphs_registration provides voxelDownsample (one voxel grid for the whole project).
 target_link_libraries(sgraphs_slam PUBLIC sgraphs_common Ceres::ceres Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
-# voxelDownsample comes from common/registration when that target is built.
-option(SGRAPHS_SLAM_USE_REGISTRATION "sgraphs_slam uses sgraphs_registration's voxel grid" ON)
-if(SGRAPHS_SLAM_USE_REGISTRATION AND TARGET sgraphs_registration)
-  target_link_libraries(sgraphs_slam PRIVATE sgraphs_registration)
-  target_compile_definitions(sgraphs_slam PRIVATE SGRAPHS_HAVE_REGISTRATION=1)
-endif()
+  PRIVATE sgraphs_registration nlohmann_json::nlohmann_json)
 sgraphs_warnings(sgraphs_slam)
 
 # runOffline(SensorSource&, ...) needs the simulator's SensorSource interface.

@@ -4,41 +4,13 @@
 #include <cmath>
 #include <numeric>
 #include <random>
-#include <unordered_map>
 
 #include <Eigen/Eigenvalues>
 
-#ifdef SGRAPHS_HAVE_REGISTRATION
 #include "common/registration/voxel_grid.hpp"
-#endif
 
 namespace sgraphs::slam {
 namespace {
-
-#ifndef SGRAPHS_HAVE_REGISTRATION
-// Centroid per voxel; only until common/registration's voxelDownsample is available.
-PointCloud voxelDownsample(const PointCloud& points, double voxel_m) {
-  if (voxel_m <= 0.0) return points;
-  std::unordered_map<long long, std::pair<Vector3, int>> cells;
-  const double inv = 1.0 / voxel_m;
-  std::vector<long long> order;
-  for (const Vector3& p : points) {
-    const long long ix = static_cast<long long>(std::floor(p.x() * inv)) + (1 << 20);
-    const long long iy = static_cast<long long>(std::floor(p.y() * inv)) + (1 << 20);
-    const long long iz = static_cast<long long>(std::floor(p.z() * inv)) + (1 << 20);
-    const long long key = (ix << 42) | (iy << 21) | iz;
-    auto [it, inserted] = cells.try_emplace(key, Vector3::Zero(), 0);
-    if (inserted) order.push_back(key);
-    it->second.first += p;
-    ++it->second.second;
-  }
-  std::sort(order.begin(), order.end());
-  PointCloud out;
-  out.reserve(order.size());
-  for (long long key : order) out.push_back(cells[key].first / cells[key].second);
-  return out;
-}
-#endif
 
 struct Fit {
   Plane plane;
