@@ -10,6 +10,8 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
 
 namespace sgraphs {
 namespace {
@@ -123,12 +125,27 @@ CloudWriteResult writePcd(const std::string& path, const PointCloud& points,
 
 CloudWriteResult writePly(const std::string& path, const PointCloud& points,
                           CloudFileFormat format) {
+  if (format == CloudFileFormat::kAscii) {
+    // Written here: PCL 1.13's ASCII PLY writer drops to 6 significant digits when the camera
+    // element is off (and with it on, its reader warns about every camera property).
+    std::ofstream out(path);
+    if (!out) return failure("cannot open " + path);
+    out << "ply\nformat ascii 1.0\nelement vertex " << points.size()
+        << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+    out << std::setprecision(9);  // enough for a float to round-trip exactly
+    for (const auto& p : points) {
+      out << static_cast<float>(p.x()) << ' ' << static_cast<float>(p.y()) << ' '
+          << static_cast<float>(p.z()) << '\n';
+    }
+    out.close();
+    if (!out) return failure("failed to write " + path);
+    return CloudWriteResult{true, {}};
+  }
   const pcl::PointCloud<pcl::PointXYZ> cloud = toPcl(points);
   int status = -1;
   try {
     pcl::PLYWriter writer;
-    // No camera element: PCL's own reader warns about every one of its properties.
-    status = writer.write(path, cloud, format != CloudFileFormat::kAscii, /*use_camera=*/false);
+    status = writer.write(path, cloud, /*binary=*/true, /*use_camera=*/false);
   } catch (const std::exception& e) {
     return failure(std::string("failed to write ") + path + ": " + e.what());
   }
