@@ -16,7 +16,6 @@ namespace sgraphs {
 namespace {
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
-using Matrix36 = Eigen::Matrix<double, 3, 6>;
 
 // The quadratic model of E around a pose, summed over correspondences.
 struct Linearisation {
@@ -85,9 +84,7 @@ class VgicpCost {
         const Vector3 p_target = T_target_source * p_source;
         const Eigen::Vector3i cell = voxelCoordinates(p_target, target_.inverseResolution());
         const Matrix3 RCR = R * source_covariances_[i] * R.transpose();
-        Matrix36 J;
-        J.leftCols<3>() = -R;
-        J.rightCols<3>() = R * skew(p_source);
+        const Matrix3 S = skew(p_source);
 
         std::int32_t* slots = &correspondences_[static_cast<std::size_t>(i) * num_offsets];
         bool matched = false;
@@ -105,9 +102,16 @@ class VgicpCost {
 
           const Matrix3 W = (voxel.covariance + RCR).inverse();
           const Vector3 Wd = W * d;
-          const Matrix36 WJ = W * J;
-          local.H.noalias() += J.transpose() * WJ;
-          local.b.noalias() += J.transpose() * Wd;
+          // J^T W J and J^T W d in blocks, with A = R^T W R, g = R^T W d, S = [p]x:
+          //   H = [A, -A S; S A, -S A S],   b = [-g; -S g]   (S^T = -S).
+          const Matrix3 A = R.transpose() * W * R;
+          const Vector3 g = R.transpose() * Wd;
+          const Matrix3 AS = A * S;
+          local.H.topLeftCorner<3, 3>() += A;
+          local.H.topRightCorner<3, 3>() -= AS;
+          local.H.bottomRightCorner<3, 3>().noalias() -= S * AS;
+          local.b.head<3>() -= g;
+          local.b.tail<3>().noalias() -= S * g;
           local.error += d.dot(Wd);
           ++local.num_correspondences;
           matched = true;
@@ -123,6 +127,8 @@ class VgicpCost {
 
     Linearisation total;
     for (const auto& p : partial) total.add(p);
+    // Only the upper blocks were accumulated; H is symmetric.
+    total.H.bottomLeftCorner<3, 3>() = total.H.topRightCorner<3, 3>().transpose();
     return total;
   }
 
