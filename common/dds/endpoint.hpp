@@ -6,13 +6,16 @@
 
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <atomic>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/dds/qos.hpp"
@@ -21,16 +24,20 @@
 namespace sgraphs::dds {
 
 template <class T, class PubSubType>
-class Writer {
+class Writer : public eprosima::fastdds::dds::DataWriterListener {
  public:
   Writer(Participant& participant, const std::string& topic_name, TopicKind kind,
          TrafficCounters& counters)
       : participant_(participant), traffic_(counters.topic(topic_name)) {
     auto* topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
-    writer_ = participant.publisher()->create_datawriter(topic, writerQos(kind, participant.config()));
+    writer_ = participant.publisher()->create_datawriter(topic, writerQos(kind, participant.config()),
+                                                         this);
     if (writer_ == nullptr) throw std::runtime_error("cannot create DDS writer on " + topic_name);
   }
-  ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
+  ~Writer() override {
+    writer_->set_listener(nullptr);
+    participant_.publisher()->delete_datawriter(writer_);
+  }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
@@ -38,23 +45,29 @@ class Writer {
   bool write(const T& sample) {
     T copy = sample;  // Fast DDS takes a non-const pointer
     if (!writer_->write(&copy)) return false;
-    eprosima::fastdds::dds::PublicationMatchedStatus matched;
-    writer_->get_publication_matched_status(matched);
-    const std::uint64_t readers = std::max(1, matched.current_count);
+    // Fast DDS sends one copy per matched remote reader (unicast); our own readers get theirs
+    // in-process. Samples kept for late joiners (transient-local) are not counted again.
     traffic_.samples_sent += 1;
-    traffic_.bytes_sent += readers * wireBytes(T::getCdrSerializedSize(sample));
+    traffic_.bytes_sent += remoteReaders() * wireBytes(T::getCdrSerializedSize(sample));
     return true;
   }
 
-  int matchedReaders() const {
-    eprosima::fastdds::dds::PublicationMatchedStatus matched;
-    writer_->get_publication_matched_status(matched);
-    return matched.current_count;
+  // Matched readers of other participants (DataWriter::get_matched_subscriptions is
+  // unsupported in Fast DDS 2.9, so matches are tracked from the listener).
+  std::uint64_t remoteReaders() const { return remote_readers_.load(); }
+
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& status) override {
+    const auto reader = eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle);
+    if (reader.guidPrefix == participant_.get()->guid().guidPrefix) return;
+    if (status.current_count_change > 0) remote_readers_ += 1;
+    if (status.current_count_change < 0 && remote_readers_.load() > 0) remote_readers_ -= 1;
   }
 
  private:
   Participant& participant_;
   TopicTraffic& traffic_;
+  std::atomic<std::uint64_t> remote_readers_{0};
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 namespace sgraphs::agent {
@@ -106,9 +107,22 @@ TEST(Config, MissingFileIsNamed) {
 }
 
 TEST(Config, ShippedConfigsLoad) {
-  for (const char* name : {"agent.yaml"}) {
-    const auto result = loadConfig(std::string(SGRAPHS_SOURCE_DIR) + "/configs/" + name, {});
-    EXPECT_TRUE(result.config) << name << ": " << result.error;
+  const std::filesystem::path configs = std::filesystem::path(SGRAPHS_SOURCE_DIR) / "configs";
+  std::vector<std::filesystem::path> files{configs / "agent.yaml"};
+  for (const auto& entry : std::filesystem::directory_iterator(configs / "examples")) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  for (const auto& dir : {"docker"}) {
+    const auto path = std::filesystem::path(SGRAPHS_SOURCE_DIR) / dir / "agent.yaml";
+    if (std::filesystem::exists(path)) files.push_back(path);
+  }
+  EXPECT_GE(files.size(), 4u);
+  for (const auto& file : files) {
+    // Compose services name their robot on the command line.
+    const bool compose = file.parent_path().filename() == "docker";
+    const auto result = loadConfig(file.string(), compose ? std::vector<std::string>{"input.robot=a"}
+                                                          : std::vector<std::string>{});
+    EXPECT_TRUE(result.config) << file << ": " << result.error;
   }
 }
 

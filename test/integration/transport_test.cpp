@@ -182,10 +182,12 @@ TEST(TransportScale, AMegabyteRoomGeometryCrossesUdp) {
     return received && (*received)["room_geometry"].contains("owner") &&
            (*received)["room_geometry"]["owner"]["0"] == kPoints;
   })) << "the 1 MB geometry did not arrive whole over UDP";
-  const auto stats = owner.read("stats.json");
-  ASSERT_TRUE(stats);
-  EXPECT_GE((*stats)["topics"]["sgraphs/room_geometry"]["bytes_sent"].get<std::uint64_t>(),
-            6u * kPoints);
+  // stats.json is rewritten every 0.2 s: the send shows in it shortly after the delivery.
+  EXPECT_TRUE(eventually(2s, [&] {
+    const auto stats = owner.read("stats.json");
+    return stats && (*stats)["topics"]["sgraphs/room_geometry"]["bytes_sent"].get<std::uint64_t>() >=
+                        6u * kPoints;
+  }));
   EXPECT_EQ(owner.stop(), 0);
   EXPECT_EQ(asker.stop(), 0);
 }

@@ -1,0 +1,12 @@
+# Config shared by the compose agents; each service sets agent.name, input.robot and
+# output.dir with --set. Containers do not share IPC, so shared memory is off (DESIGN §5).
+dds:
+  domain_id: 23
+  shared_memory: false
+  interfaces: [eth0]       # the container's interface on the compose network
+input:
+  type: sim
+  scenario: construction_site
+  rate: 1.0
+agent:
+  linger_s: 30
