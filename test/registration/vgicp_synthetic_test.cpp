@@ -133,6 +133,9 @@ TEST_P(SyntheticRoom, RecoversKnownTransformForwardAndInverse) {
     EXPECT_GT(result.inlier_ratio, 0.8);
     EXPECT_GT(result.num_inliers, 0u);
     EXPECT_LT(result.fitness, 5.0);
+    RecordProperty(inverse ? "inverse_error_mm_mdeg" : "forward_error_mm_mdeg",
+                   std::to_string(1000.0 * error.translation().norm()) + " " +
+                       std::to_string(1000.0 * rotationAngle(error.linear()) / kDegree));
   }
 }
 
