@@ -33,7 +33,8 @@ struct RegistrationSettings {
   int num_neighbors = 20;                   // k for per-point covariances
   // Target Gaussians. The fine voxel sets the accuracy (near the downsampling resolution, a
   // voxel holds about one point and VGICP approaches GICP's accuracy); the coarse stage
-  // widens the basin of convergence (±0.5 m, ±10° on the LiDAR pair) before it.
+  // widens the basin of convergence (±0.5 m, ±10° on the LiDAR pair) before it. Both are
+  // read by buildVoxelMaps() and align(); alignVGICP() uses the resolution of the map given.
   double voxel_resolution_m = 0.25;        // fine (final) voxel size (m)
   double coarse_voxel_resolution_m = 1.0;  // first stage (m); <= voxel_resolution_m: none
   VoxelSearch voxel_search = VoxelSearch::kDirect1;
