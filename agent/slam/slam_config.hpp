@@ -64,7 +64,7 @@ struct BackendConfig {
   int max_iterations_full = 30;
   // Odometry noise per metre travelled (legged odometry: ~2 % position, ~1 deg / 10 m yaw).
   double odom_sigma_translation_per_m = 0.02;   // m / m
-  double odom_sigma_yaw_per_m_deg = 0.1;        // deg / m
+  double odom_sigma_yaw_per_m_deg = 0.5;        // deg / m
   double odom_sigma_roll_pitch_deg = 0.2;       // per edge (gravity-aligned odometry)
   double odom_min_sigma_translation_m = 0.005;  // floor for edges with little motion
   double odom_min_sigma_rotation_deg = 0.05;
