@@ -18,6 +18,7 @@ namespace {
 struct Case {
   std::string robot;
   std::uint64_t seed;
+  bool asynchronous = false;  // optimise on the backend's worker thread
 };
 
 class ConstructionSite : public ::testing::TestWithParam<Case> {};
@@ -27,7 +28,8 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
   const sim::Simulation simulation(sim::loadScenario("construction_site"), c.seed, c.robot);
   const sim::GroundTruth gt = sim::groundTruthOf(simulation);
   const std::filesystem::path dir = std::filesystem::path(SGRAPHS_BIN_DIR) / ".." / "test-output" /
-                                    ("slam_e2e_" + c.robot + "_" + std::to_string(c.seed));
+                                    ("slam_e2e_" + c.robot + "_" + std::to_string(c.seed) +
+                                     (c.asynchronous ? "_async" : ""));
   std::filesystem::create_directories(dir);
   std::string error;
   // Ground truth as sgraphs-sim export lays it out (DIR/world.yaml, DIR/<robot>/groundtruth.tum)
@@ -40,7 +42,9 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
                             (dir / "groundtruth.tum").string(), &error)) << error;
 
   auto source = sim::makeSimSource("construction_site", c.seed, c.robot);
-  const OfflineResult run = runOffline(*source, SlamConfig{}, dir.string());
+  SlamConfig config;
+  config.backend.asynchronous = c.asynchronous;
+  const OfflineResult run = runOffline(*source, config, dir.string());
   ASSERT_TRUE(run.ok) << run.error;
 
   eval::AgentEvaluation e;
@@ -60,9 +64,10 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, ConstructionSite,
                          ::testing::Values(Case{"a", 1}, Case{"b", 1}, Case{"a", 2}, Case{"b", 2},
-                                           Case{"a", 3}, Case{"b", 3}),
+                                           Case{"a", 3}, Case{"b", 3}, Case{"a", 1, true}),
                          [](const auto& info) {
-                           return info.param.robot + "_seed" + std::to_string(info.param.seed);
+                           return info.param.robot + "_seed" + std::to_string(info.param.seed) +
+                                  (info.param.asynchronous ? "_async" : "");
                          });
 
 }  // namespace
