@@ -14,6 +14,7 @@ namespace sgraphs::sim {
 
 class BoxWorld final : public World {
  public:
+  // cell_size in m; 0.5-1 m measured fastest on construction_site (bench/sim BM_ScanVlp16CellSize).
   BoxWorld(std::vector<Box> boxes, double floor_z, double ceiling_z, double cell_size = 1.0);
   explicit BoxWorld(const Building& building, double cell_size = 1.0)
       : BoxWorld(building.boxes, building.floorZ(), building.ceilingZ(), cell_size) {}

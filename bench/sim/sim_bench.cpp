@@ -38,6 +38,23 @@ void BM_ScanHdl64(benchmark::State& state) { scan(state, LidarKind::Hdl64); }
 BENCHMARK(BM_ScanVlp16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScanHdl64)->Unit(benchmark::kMillisecond);
 
+// The grid's cell size (m, Arg / 10): a cell must be small enough to hold few boxes and large
+// enough that rays cross few cells.
+void BM_ScanVlp16CellSize(benchmark::State& state) {
+  const Simulation& sim = constructionSite();
+  const BoxWorld world(sim.building(), static_cast<double>(state.range(0)) / 10.0);
+  const RobotRun& run = *sim.robot("a");
+  const LidarModel model = vlp16();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    Rng rng(k);
+    const Scan s = simulateScan(world, run.T_world_sensor[(k * 97) % run.frames()], model, rng);
+    benchmark::DoNotOptimize(s.points_sensor.data());
+    ++k;
+  }
+}
+BENCHMARK(BM_ScanVlp16CellSize)->Arg(3)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+
 // Whole construction_site export (both robots, ~143 s each): load + plan + write, with scans
 // thinned to the given rate in Hz (10 = every frame, as the sim source gives them; 0 = --no-scans).
 void BM_ExportConstructionSite(benchmark::State& state) {
