@@ -138,7 +138,8 @@ BackendResult optimiseGraph(const BackendGraph& graph, const BackendConfig& conf
                                b.plane[room.planes[0]].data(), b.plane[room.planes[1]].data(),
                                b.plane[room.planes[2]].data(), b.plane[room.planes[3]].data());
     else
-      problem.AddResidualBlock(RoomTwoPlanesFactor::Create(config.room_sigma_m), loss, c,
+      problem.AddResidualBlock(
+          RoomTwoPlanesFactor::Create(config.room_sigma_m, room.axis_map, room.centre_map), loss, c,
                                b.plane[room.planes[0]].data(), b.plane[room.planes[1]].data());
     if (floor_in)
       problem.AddResidualBlock(FloorRoomFactor::Create(config.floor_sigma_m), nullptr,

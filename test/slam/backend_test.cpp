@@ -142,7 +142,7 @@ TEST(Factors, RoomFactorsAreZeroAtTheTrueCentreAndTheirJacobiansMatchNumerics) {
   checkFactor(std::unique_ptr<ceres::CostFunction>(RoomFourPlanesFactor::Create(0.1)),
               {centre.data(), x1.data(), x2.data(), y1.data(), y2.data()},
               {nullptr, &pm, &pm, &pm, &pm}, 1e-9);
-  checkFactor(std::unique_ptr<ceres::CostFunction>(RoomTwoPlanesFactor::Create(0.1)),
+  checkFactor(std::unique_ptr<ceres::CostFunction>(RoomTwoPlanesFactor::Create(0.1, ex, c)),
               {centre.data(), y1.data(), y2.data()}, {nullptr, &pm, &pm}, 1e-9);
   // Off-centre: the residual is the offset from each mid-plane.
   Eigen::Vector3d moved = c + 0.3 * ex - 0.2 * ey;
@@ -154,6 +154,13 @@ TEST(Factors, RoomFactorsAreZeroAtTheTrueCentreAndTheirJacobiansMatchNumerics) {
   EXPECT_NEAR(r[1], -0.2 / 0.1, 1e-9);
   checkFactor(std::move(f), {moved.data(), x1.data(), x2.data(), y1.data(), y2.data()},
               {nullptr, &pm, &pm, &pm, &pm}, -1.0);
+  // Two-wall: across the corridor (y-pair, axis ex) the mid-plane offset, along it the prior.
+  std::unique_ptr<ceres::CostFunction> g(RoomTwoPlanesFactor::Create(0.1, ex, c, 10.0));
+  double* gs[] = {moved.data(), y1.data(), y2.data()};
+  ASSERT_TRUE(g->Evaluate(gs, r, nullptr));
+  EXPECT_NEAR(r[0], -0.2 / 0.1, 1e-9);
+  EXPECT_NEAR(r[1], 0.3 / 10.0, 1e-9);
+  checkFactor(std::move(g), {moved.data(), y1.data(), y2.data()}, {nullptr, &pm, &pm}, -1.0);
 }
 
 TEST(Factors, FloorRoomIsZeroOnTheFloorAndItsJacobianMatchesNumerics) {
