@@ -61,6 +61,37 @@ double wallOverlap(const Plane& plane, const std::vector<Segment>& a,
   return best;
 }
 
+void refreshExtents(std::vector<PlaneLandmark>& planes,
+                    const std::vector<PlaneObservation>& observations,
+                    const std::vector<Isometry3>& T_map_keyframe) {
+  std::vector<std::vector<Segment>> segments(planes.size());
+  std::vector<char> seen(planes.size(), 0);
+  std::vector<Vector3> lo(planes.size()), hi(planes.size());
+  for (const PlaneObservation& o : observations) {
+    if (o.plane < 0 || o.plane >= static_cast<int>(planes.size()) ||
+        o.keyframe >= static_cast<int>(T_map_keyframe.size()))
+      continue;
+    const Isometry3& T = T_map_keyframe[o.keyframe];
+    for (const Segment& s : o.segments_keyframe) segments[o.plane].push_back({T * s.a, T * s.b});
+    const Vector3 a = T * o.min_keyframe, b = T * o.max_keyframe;
+    const Vector3 box_lo = a.cwiseMin(b), box_hi = a.cwiseMax(b);
+    lo[o.plane] = seen[o.plane] ? Vector3(lo[o.plane].cwiseMin(box_lo)) : box_lo;
+    hi[o.plane] = seen[o.plane] ? Vector3(hi[o.plane].cwiseMax(box_hi)) : box_hi;
+    seen[o.plane] = 1;
+  }
+  for (PlaneLandmark& p : planes) {
+    if (!p.active() || !seen[p.id]) continue;
+    if (p.kind == PlaneKind::kVertical) {
+      if (segments[p.id].empty()) continue;
+      p.segments_map = segmentsFromIntervals(p.plane_map, wallIntervals(p.plane_map, segments[p.id]),
+                                             meanHeight(p.plane_map, segments[p.id]));
+    } else {
+      p.min_map = lo[p.id];
+      p.max_map = hi[p.id];
+    }
+  }
+}
+
 PlaneLandmark detectionToMap(const PlaneDetection& detection, const Isometry3& T_map_keyframe) {
   PlaneLandmark out;
   out.kind = detection.kind;

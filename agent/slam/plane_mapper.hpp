@@ -22,6 +22,12 @@ double wallOverlap(const Plane& plane, const std::vector<Segment>& a,
 // A detection re-expressed in the map frame, as a landmark candidate (id unset).
 PlaneLandmark detectionToMap(const PlaneDetection& detection, const Isometry3& T_map_keyframe);
 
+// Rebuilds every active plane's extent from its observations with the current keyframe poses
+// (extents are stored in the map frame, so they go stale when the back end moves keyframes).
+void refreshExtents(std::vector<PlaneLandmark>& planes,
+                    const std::vector<PlaneObservation>& observations,
+                    const std::vector<Isometry3>& T_map_keyframe);
+
 class PlaneMapper {
  public:
   explicit PlaneMapper(const PlaneMapperConfig& config) : config_(config) {}

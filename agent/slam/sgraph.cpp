@@ -81,7 +81,9 @@ void SGraph::associatePlanes(const Keyframe& keyframe,
   const std::vector<int> ids = plane_mapper_.integrate(detections, keyframe.T_map_keyframe, planes_);
   for (size_t k = 0; k < ids.size(); ++k) {
     if (planes_[ids[k]].source_agent.empty()) planes_[ids[k]].source_agent = agent_;
-    observations_.push_back({keyframe.id, ids[k], detections[k].plane_keyframe});
+    const PlaneDetection& d = detections[k];
+    observations_.push_back(
+        {keyframe.id, ids[k], d.plane_keyframe, d.segments_keyframe, d.min_keyframe, d.max_keyframe});
   }
 }
 
@@ -167,6 +169,10 @@ void SGraph::applyOptimisation(const BackendResult& result) {
       ++planes_[i].revision;
     planes_[i].plane_map = result.planes_map[i];
   }
+  std::vector<Isometry3> poses;
+  poses.reserve(keyframes_.size());
+  for (const Keyframe& k : keyframes_) poses.push_back(k.T_map_keyframe);
+  refreshExtents(planes_, observations_, poses);
   plane_mapper_.mergeDuplicates(planes_, observations_);
   updateFloor();
 }

@@ -94,8 +94,13 @@ BackendGraph corridorGraph(int keyframes) {
     g.T_odom_keyframe.push_back(T_odom);
     g.T_map_keyframe.push_back(T_odom);
     const int r = static_cast<int>(x / room_length);
-    for (int p : {0, 1 + 4 * r, 2 + 4 * r, 3 + 4 * r, 4 + 4 * r})
-      g.observations.push_back({k, p, transformPlane(T.inverse(), g.planes_map[p])});
+    for (int p : {0, 1 + 4 * r, 2 + 4 * r, 3 + 4 * r, 4 + 4 * r}) {
+      PlaneObservation o;
+      o.keyframe = k;
+      o.plane = p;
+      o.plane_keyframe = transformPlane(T.inverse(), g.planes_map[p]);
+      g.observations.push_back(o);
+    }
   }
   return g;
 }

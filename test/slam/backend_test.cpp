@@ -219,7 +219,11 @@ SyntheticGraph makeGraph(int keyframes, unsigned seed) {
     s.graph.T_odom_keyframe.push_back(T_odom);
     s.graph.T_map_keyframe.push_back(T_odom);
     for (size_t i = 0; i < planes.size(); ++i)
-      s.graph.observations.push_back({k, static_cast<int>(i), transformPlane(T.inverse(), planes[i])});
+      PlaneObservation o;
+      o.keyframe = k;
+      o.plane = static_cast<int>(i);
+      o.plane_keyframe = transformPlane(T.inverse(), planes[i]);
+      s.graph.observations.push_back(o);
   }
   // Landmarks start where the drifting first sightings put them.
   s.graph.planes_map.resize(planes.size());
