@@ -218,12 +218,13 @@ SyntheticGraph makeGraph(int keyframes, unsigned seed) {
     s.truth.push_back(T);
     s.graph.T_odom_keyframe.push_back(T_odom);
     s.graph.T_map_keyframe.push_back(T_odom);
-    for (size_t i = 0; i < planes.size(); ++i)
+    for (size_t i = 0; i < planes.size(); ++i) {
       PlaneObservation o;
       o.keyframe = k;
       o.plane = static_cast<int>(i);
       o.plane_keyframe = transformPlane(T.inverse(), planes[i]);
       s.graph.observations.push_back(o);
+    }
   }
   // Landmarks start where the drifting first sightings put them.
   s.graph.planes_map.resize(planes.size());
