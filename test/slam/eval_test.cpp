@@ -2,10 +2,19 @@
 // and room metrics on a hand-made ground truth.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "sim/eval/map_metrics.hpp"
 #include "sim/eval/trajectory_error.hpp"
+#include "sim/ground_truth.hpp"
 
 namespace sgraphs::eval {
 namespace {
@@ -85,3 +94,66 @@ TEST(RoomMetrics, PrecisionRecallAndCentreErrorInTheWorldFrame) {
 
 }  // namespace
 }  // namespace sgraphs::eval
+
+// sgraphs-eval end to end on a hand-made run directory: report.json shape and values; exit
+// code 2 with a message on bad input.
+#ifdef SGRAPHS_EVAL_EXE
+namespace sgraphs::eval {
+namespace {
+
+int run(const std::string& args) {
+  const int status = std::system((std::string(SGRAPHS_EVAL_EXE) + " " + args + " 2>/dev/null").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(EvalCli, WritesReportJsonAndRejectsBadInputWithExitCode2) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("sgraphs_eval_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "run");
+  sim::GroundTruth gt;
+  gt.scenario = "hand_made";
+  gt.rooms = {{"r1", "room", {2.0, 2.0, 0.0}, {4.0, 4.0}, {}}};
+  sim::GtRobot robot;
+  robot.name = "a";
+  robot.T_world_odom = makePose(1.0, 1.0, 0.0, 0.0);
+  robot.rooms_visited = {"r1"};
+  gt.robots = {robot};
+  std::string error;
+  ASSERT_TRUE(sim::writeWorldYaml(gt, (dir / "world.yaml").string(), &error)) << error;
+  const auto truth = circle(100);
+  std::vector<sim::TumPose> est = truth;
+  for (size_t i = 0; i < est.size(); ++i) est[i].pose.translation().z() += (i % 2 ? 0.05 : -0.05);
+  ASSERT_TRUE(sim::writeTum(truth, (dir / "a" / "groundtruth.tum").string(), &error));
+  ASSERT_TRUE(sim::writeTum(est, (dir / "run" / "trajectory.tum").string(), &error));
+  ASSERT_TRUE(sim::writeTum(truth, (dir / "run" / "odometry.tum").string(), &error));
+  {
+    std::ofstream map(dir / "run" / "map.json");
+    map << R"({"agent": "a", "planes": [], "rooms": [{"id": 0, "source_agent": "a",
+              "kind": "four_wall", "centre": [1.1, 1.0, 0.0]}]})";
+  }
+  const std::string world = "--world " + (dir / "world.yaml").string();
+  ASSERT_EQ(run(world + " --robot a --run " + (dir / "run").string()), 0);
+  std::ifstream in(dir / "run" / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  const auto& a = report.at("agents").at("a");
+  EXPECT_NEAR(a.at("ate_rmse_m").get<double>(), 0.05, 1e-6);
+  EXPECT_NEAR(a.at("odometry_ate_rmse_m").get<double>(), 0.0, 1e-6);
+  EXPECT_EQ(a.at("rooms_gt").get<int>(), 1);
+  EXPECT_EQ(a.at("rooms_visited").get<int>(), 1);
+  EXPECT_EQ(a.at("rooms_in_map").get<int>(), 1);
+  EXPECT_DOUBLE_EQ(a.at("rooms_precision").get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(a.at("rooms_recall").get<double>(), 1.0);
+  EXPECT_NEAR(a.at("room_centre_error_m").get<double>(), 0.1, 1e-9);
+
+  EXPECT_EQ(run(world + " --robot nobody --run " + (dir / "run").string()), 2);
+  EXPECT_EQ(run("--world /nonexistent/world.yaml --robot a --run " + (dir / "run").string()), 2);
+  EXPECT_EQ(run(world + " --robot a --run " + (dir / "missing").string()), 2);
+  EXPECT_EQ(run(world + " --robot a"), 2);  // --run is required
+  EXPECT_EQ(run("--help >/dev/null"), 0);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sgraphs::eval
+#endif
