@@ -8,6 +8,7 @@
 
 #include "agent/slam/pipeline.hpp"
 #include "sim/eval/report.hpp"
+#include "sim/export.hpp"
 #include "sim/ground_truth.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
@@ -69,6 +70,43 @@ INSTANTIATE_TEST_SUITE_P(Seeds, ConstructionSite,
                            return info.param.robot + "_seed" + std::to_string(info.param.seed) +
                                   (info.param.asynchronous ? "_async" : "");
                          });
+
+}  // namespace
+}  // namespace sgraphs::slam
+
+namespace sgraphs::slam {
+namespace {
+
+// input.type dataset: the same pipeline over files written by `sgraphs-sim export` (scans
+// thinned to 1 Hz, as a recorded dataset might be), same thresholds.
+TEST(ConstructionSiteDataset, RobotAFromExportedFiles) {
+  const sim::Simulation simulation(sim::loadScenario("construction_site"), 1, "a");
+  const std::filesystem::path dir =
+      std::filesystem::path(SGRAPHS_BIN_DIR) / ".." / "test-output" / "slam_e2e_dataset_a_1";
+  std::filesystem::remove_all(dir);
+  sim::ExportOptions options;
+  options.scan_hz = 1.0;
+  const sim::ExportResult exported = sim::exportDataset(simulation, dir.string(), options);
+  ASSERT_TRUE(exported.ok) << exported.error;
+  auto source = sim::makeDatasetSource((dir / "a").string());
+  const OfflineResult run = runOffline(*source, SlamConfig{}, (dir / "run").string());
+  ASSERT_TRUE(run.ok) << run.error;
+  std::filesystem::remove_all(dir / "a" / "scans");  // ~80 MB; the rest stays for inspection
+
+  const sim::GroundTruth gt = sim::loadWorldYaml((dir / "world.yaml").string());
+  eval::AgentEvaluation e;
+  std::string error;
+  ASSERT_TRUE(eval::evaluateAgent(gt, "a", (dir / "a" / "groundtruth.tum").string(),
+                                  (dir / "run").string(), e, error)) << error;
+  std::cout << "dataset a seed 1: keyframes " << run.keyframes << ", ATE " << e.ate.rmse_m
+            << " m, odometry " << e.odometry_ate.rmse_m << " m, precision "
+            << e.rooms.rooms_precision << ", recall " << e.rooms.rooms_recall
+            << ", centre error max " << e.rooms.room_centre_error_max_m << " m\n";
+  EXPECT_LE(e.ate.rmse_m, 0.5 * e.odometry_ate.rmse_m);
+  EXPECT_GE(e.rooms.rooms_recall, 0.9);
+  EXPECT_GE(e.rooms.rooms_precision, 0.95);
+  EXPECT_LE(e.rooms.room_centre_error_max_m, 0.15);
+}
 
 }  // namespace
 }  // namespace sgraphs::slam
