@@ -37,7 +37,8 @@ struct BrokerConfig {
 
   // Descriptor (DESIGN §6).
   ScanContextConfig descriptor;          // grid, radius fitted to rooms
-  double descriptor_threshold = 0.15;    // accept SC distance below this
+  double descriptor_threshold = 0.13;    // accept SC distance below this (same room: <= 0.12
+                                         // on real and simulated data; others >= 0.14)
   int candidates_per_room = 5;           // ring-key neighbours examined per peer room
   double max_size_difference_m = 1.0;    // room extents (sorted) must agree within this (m)
   double square_tolerance_m = 0.6;       // |size_x - size_y| below this: try +-90 deg too (m)
@@ -52,7 +53,9 @@ struct BrokerConfig {
   // Match validation (paper §III-C).
   RoomRegistrationConfig registration;
   double max_fitness = 0.5;               // d_t: mean Mahalanobis term of the fine VGICP
-  double min_inlier_ratio = 0.6;          // peer points within 20 cm of own geometry
+  // Peer points within 20 cm of our geometry. Same room, both walked through: >= 0.98 in the
+  // sim; a different room of the same size and furniture count: ~0.76.
+  double min_inlier_ratio = 0.85;
   double max_centre_offset_m = 1.5;       // |t| of T_selfroom_peerroom: centres estimated by
                                           // both agents cannot be farther apart (m)
   double max_tilt_deg = 5.0;              // roll/pitch of T_selfroom_peerroom (gravity, deg)

@@ -3,6 +3,7 @@
 // and voxel-downsampled. It is the input of the room descriptor and of room-to-room VGICP.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -18,14 +19,19 @@ struct KeyframeScan {
   const PointCloud* points_keyframe = nullptr;
 };
 
-// Axis-aligned box in the room frame; points outside it are dropped (e.g. returns through a
-// doorway, which differ between robots that enter a room from different sides).
+// Box in the room frame, turned by yaw_rad about z (a room's walls need not be parallel to
+// the map axes); points outside it are dropped, e.g. returns through a doorway, which differ
+// between robots that enter a room from different sides.
 struct CropBox {
-  Vector3 min_room = Vector3::Constant(-1e9);  // m
+  Vector3 min_room = Vector3::Constant(-1e9);  // m, in the box axes
   Vector3 max_room = Vector3::Constant(1e9);   // m
+  double yaw_rad = 0.0;                        // box axes = room axes turned by this
 
   bool contains(const Vector3& p_room) const {
-    return (p_room.array() >= min_room.array()).all() && (p_room.array() <= max_room.array()).all();
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    const Vector3 p_box(c * p_room.x() + s * p_room.y(), -s * p_room.x() + c * p_room.y(),
+                        p_room.z());
+    return (p_box.array() >= min_room.array()).all() && (p_box.array() <= max_room.array()).all();
   }
 };
 

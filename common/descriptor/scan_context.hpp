@@ -20,7 +20,7 @@ namespace sgraphs {
 struct ScanContextConfig {
   int rings = 20;
   int sectors = 60;
-  double max_radius_m = 8.0;     // rooms up to ~16 m across; points farther are dropped (m)
+  double max_radius_m = 6.0;     // rooms up to ~12 m across; points farther are dropped (m)
   double height_offset_m = 1.0;  // added to the max height so occupied cells are > 0 (m);
                                  // room frames have z = 0 at the floor
   // Points above this height (room frame, m) are ignored. A ceiling seen everywhere would

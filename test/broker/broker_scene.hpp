@@ -75,6 +75,18 @@ inline std::string describeRejections(const broker::GraphBroker& broker) {
   return text;
 }
 
+inline std::string describeHypotheses(const broker::GraphBroker& broker, const std::string& peer) {
+  std::string text;
+  for (const auto& h : broker.hypotheses(peer)) {
+    text += "hypothesis " + std::to_string(h.rooms.self_room) + "-" +
+            std::to_string(h.rooms.peer_room) + " descriptor " +
+            std::to_string(h.descriptor_distance) + " fitness " + std::to_string(h.fitness) +
+            " inliers " + std::to_string(h.inlier_ratio) + " twin " + std::to_string(h.has_twin) +
+            "\n";
+  }
+  return text;
+}
+
 inline double translationError(const Isometry3& a, const Isometry3& b) {
   return (a.inverse() * b).translation().norm();
 }

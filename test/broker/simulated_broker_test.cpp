@@ -160,6 +160,25 @@ TEST(SimulatedBroker, ConstructionSiteAlignsOnTheCentralRoom) {
   EXPECT_EQ(a.stats().geometry_requests_sent, outcome.requested_by_a.size());
 }
 
+// office_4, robots a and b: they share south_3 only; b's south_1 and a's north_2 are the same
+// size with the same number of boxes, close in descriptor space (see ScenarioDescriptors).
+TEST(SimulatedBroker, OfficeFloorAlignsOnTheSharedRoomOnly) {
+  const SimRun run = simulate("office_4", 1);
+  GraphBroker a(configFor("a")), b(configFor("b"));
+  const Outcome outcome = play(run, a, b);
+  EXPECT_EQ(outcome.wrong_accepted, 0) << test::describeRejections(a);
+  ASSERT_TRUE(outcome.a_b.has_value()) << test::describeHypotheses(a, "b");
+  const double t_err = test::translationError(outcome.a_b->T_self_peer, run.T_a_b);
+  const double r_err = test::rotationErrorDeg(outcome.a_b->T_self_peer, run.T_a_b);
+  std::printf("office_4 a-b: T_a_b error %.3f m %.3f deg, rooms %zu, requests %lu\n", t_err, r_err,
+              outcome.a_b->rooms.size(), static_cast<unsigned long>(a.stats().geometry_requests_sent));
+  EXPECT_LT(t_err, 0.05);
+  EXPECT_LT(r_err, 1.0);
+  for (const auto& pair : outcome.a_b->rooms) {
+    EXPECT_EQ(nameOf(run.a, pair.self_room), nameOf(run.b, pair.peer_room));
+  }
+}
+
 class SymmetricCorridor : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(SymmetricCorridor, AWrongAlignmentIsNeverAccepted) {
@@ -178,6 +197,65 @@ TEST_P(SymmetricCorridor, AWrongAlignmentIsNeverAccepted) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FiveSeeds, SymmetricCorridor, ::testing::Values(1, 2, 3, 4, 5));
+
+}  // namespace
+}  // namespace sgraphs
+
+namespace sgraphs {
+namespace {
+
+// Descriptor separation on the built-in scenarios' rooms (room keyframes from the sim, each
+// robot's own frame): the same room seen by two robots is below the broker's threshold, two
+// different four-wall rooms of different sizes above it. Rooms of the same size that differ
+// only in furniture and door offset (office_4: north_2 and south_1, 4.8 m x 4.5 m, two boxes
+// and a pillar each) can come closer: the descriptor sees shape, VGICP's inlier ratio tells
+// them apart (OfficeFloorAlignsOnTheSharedRoomOnly). symmetric_corridor's rooms are
+// identical by design.
+class ScenarioDescriptors : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ScenarioDescriptors, SameRoomBelowDistinctRoomsAboveTheThreshold) {
+  const SimRun run = simulate(GetParam(), 1);
+  broker::BrokerConfig config;
+  struct Described {
+    std::string name;  // robot:room
+    Eigen::Vector2d size;
+    ScanContext descriptor;
+  };
+  std::vector<Described> rooms;
+  for (const auto* agent : {&run.a, &run.b}) {
+    for (const auto& r : agent->rooms) {
+      if (r.room.kind != broker::RoomKind::kFourWall) continue;
+      rooms.push_back({agent->robot + ":" + r.name, r.room.size_m,
+                       ScanContext::fromPoints(r.room.points_room, config.descriptor)});
+    }
+  }
+  double max_same = 0.0, min_distinct = 1.0;
+  for (std::size_t i = 0; i < rooms.size(); ++i) {
+    for (std::size_t j = i + 1; j < rooms.size(); ++j) {
+      const double d = distance(rooms[i].descriptor, rooms[j].descriptor).distance;
+      if (rooms[i].name.substr(2) == rooms[j].name.substr(2)) {
+        max_same = std::max(max_same, d);
+        EXPECT_LT(d, config.descriptor_threshold) << rooms[i].name << " " << rooms[j].name;
+        continue;
+      }
+      const Eigen::Vector2d a = rooms[i].size, b = rooms[j].size;
+      const bool same_size = std::abs(a.minCoeff() - b.minCoeff()) < 0.3 &&
+                             std::abs(a.maxCoeff() - b.maxCoeff()) < 0.3;
+      if (same_size) {
+        std::printf("%s: same-size look-alikes %s %s: %.3f\n", GetParam(), rooms[i].name.c_str(),
+                    rooms[j].name.c_str(), d);
+        continue;
+      }
+      min_distinct = std::min(min_distinct, d);
+      EXPECT_GT(d, config.descriptor_threshold) << rooms[i].name << " " << rooms[j].name;
+    }
+  }
+  std::printf("%s: %zu four-wall room keyframes, same room max %.3f, distinct sizes min %.3f\n",
+              GetParam(), rooms.size(), max_same, min_distinct);
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltIn, ScenarioDescriptors,
+                         ::testing::Values("construction_site", "office_4"));
 
 }  // namespace
 }  // namespace sgraphs

@@ -42,5 +42,18 @@ TEST(RoomKeyframe, UnionIsCroppedAndDownsampled) {
   for (const auto& p : cropped) EXPECT_LE(p.x(), 0.5);
 }
 
+TEST(RoomKeyframe, CropBoxTurnsWithTheRoomWalls) {
+  // A 2 m x 1 m box turned by 30 degrees: points along its long axis are in up to 1 m,
+  // points across it only up to 0.5 m.
+  const double yaw = M_PI / 6;
+  const CropBox box{Vector3(-1.0, -0.5, -1.0), Vector3(1.0, 0.5, 1.0), yaw};
+  const Vector3 along(std::cos(yaw), std::sin(yaw), 0.0), across(-std::sin(yaw), std::cos(yaw), 0.0);
+  EXPECT_TRUE(box.contains(0.9 * along));
+  EXPECT_FALSE(box.contains(1.1 * along));
+  EXPECT_TRUE(box.contains(0.4 * across));
+  EXPECT_FALSE(box.contains(0.6 * across));
+  EXPECT_FALSE(box.contains(Vector3(0.0, 0.0, 1.5)));
+}
+
 }  // namespace
 }  // namespace sgraphs

@@ -15,7 +15,7 @@
 namespace sgraphs {
 namespace {
 
-constexpr double kThreshold = 0.15;  // the broker's default descriptor threshold
+constexpr double kThreshold = 0.13;  // the broker's default descriptor threshold
 
 double percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());

@@ -11,13 +11,9 @@ namespace sgraphs {
 namespace {
 
 // The acceptance threshold used by the broker's default config.
-constexpr double kThreshold = 0.15;
+constexpr double kThreshold = 0.13;
 
-ScanContextConfig roomConfig() {
-  ScanContextConfig config;
-  config.max_radius_m = 8.0;
-  return config;
-}
+ScanContextConfig roomConfig() { return ScanContextConfig{}; }  // the broker's defaults
 
 ScanContext describe(const PointCloud& points_room) {
   RoomKeyframeConfig kf;
@@ -82,7 +78,12 @@ TEST(ScanContext, SmallOffsetOfTheRoomCentreStillMatches) {
     std::printf("offset %.2f %.2f %.2f: distance %.3f\n", offset.x(), offset.y(), offset.z(),
                 m.distance);
     EXPECT_LT(m.distance, kThreshold) << offset.transpose();
-    EXPECT_LE(std::abs(m.yaw_rad), a.sectorWidthRad() + 1e-9);
+    // The half turn of a rectangle is a close second (see below); off-centre, it may win.
+    // The broker tries both yaws, so the yaw must be one of the two, within one sector.
+    const double yaw_error = std::abs(m.yaw_rad);
+    EXPECT_TRUE(yaw_error <= a.sectorWidthRad() + 1e-9 ||
+                std::abs(yaw_error - M_PI) <= a.sectorWidthRad() + 1e-9)
+        << yaw_error;
   }
 }
 
@@ -108,7 +109,7 @@ TEST(ScanContext, ARectangleUnderItsCeilingIsHalfTurnAmbiguous) {
   const ScanContextMatch m = distance(a, a);
   EXPECT_LT(m.distance, 1e-9);
   EXPECT_EQ(m.shift, 0);
-  EXPECT_LT(distanceAtShift(a, a, a.sectors() / 2).distance, 0.05);
+  EXPECT_LT(distanceAtShift(a, a, a.sectors() / 2).distance, 0.5 * kThreshold);
   EXPECT_GT(distanceAtShift(a, a, a.sectors() / 4).distance, kThreshold);
 }
 
