@@ -13,6 +13,7 @@ input:
   robot: ""              # which robot of the scenario this agent is
   path: ""               # input.type dataset: DIR/<robot> written by `sgraphs-sim export`
   rate: 1.0              # replay speed (1 = real time); 0 = as fast as possible
+  start_unix_s: 0        # wall-clock instant of robot time 0, shared by agents started together; 0 = now
 
 dds:
   domain_id: 0           # 0..232; ports 7400 + 250 * domain
@@ -31,6 +32,35 @@ limits:                  # bounds on samples received from peers
   max_geometry_points: 400000
   max_alignment_rooms: 4096
   unit_tolerance: 0.001  # | |n| - 1 | allowed for normals and quaternions
+
+publish:                 # our vertices go out again only when they changed (paper §III-D)
+  angle_deg: 1.0         # a plane normal turned more than this
+  distance_m: 0.02       # a plane offset / room centre moved more than this (m)
+  extent_m: 0.10         # an extent changed more than this (m)
+  descriptor_keyframes: 3    # rebuild a room's descriptor after this many new keyframes in it
+  descriptor_shift_m: 0.10   # ... or when its centre moved more than this (m)
+  broker_period_s: 0.5   # one Graph Broker matching round per this many wall seconds
+
+slam:                    # the local S-Graph (agent/slam/slam_config.hpp has every knob)
+  keyframe_distance_m: 1.0
+  keyframe_angle_deg: 15.0
+  voxel_m: 0.1           # keyframe cloud downsampling (m)
+  ransac_distance_m: 0.05
+  min_room_width_m: 1.0
+  min_corridor_width_m: 0.5
+  window_keyframes: 20
+  full_every_keyframes: 10
+  asynchronous: false    # optimise on a worker thread (true) or in line (deterministic replays)
+
+broker:                  # the Graph Broker (broker/broker_config.hpp)
+  descriptor_threshold: 0.13   # Scan Context distance below which rooms are candidates
+  candidates_per_room: 5
+  max_fitness: 0.5       # VGICP fitness d_t
+  min_inlier_ratio: 0.6
+  geometry_voxel_m: 0.1  # room keyframe voxel (m)
+  max_geometry_bytes: 524288   # larger RoomGeometry samples from peers are rejected
+  consistency_translation_m: 0.3
+  consistency_rotation_deg: 3.0
 
 output:
   dir: out/agent         # trajectory.tum, map.json, stats.json, ... land here

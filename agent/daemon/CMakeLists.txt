@@ -8,11 +8,13 @@ configure_file(default_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_config.
 
 add_library(sgraphs_agent_config config.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp)
 target_include_directories(sgraphs_agent_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sgraphs_agent_config PUBLIC sgraphs_dds yaml-cpp)
+target_link_libraries(sgraphs_agent_config PUBLIC sgraphs_dds sgraphs_slam sgraphs_broker yaml-cpp)
 sgraphs_warnings(sgraphs_agent_config)
 
-add_library(sgraphs_agent_daemon daemon.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp)
-target_link_libraries(sgraphs_agent_daemon PUBLIC sgraphs_agent_config sgraphs_dds
+add_library(sgraphs_agent_daemon daemon.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp
+            session.cpp wire.cpp)
+target_link_libraries(sgraphs_agent_daemon PUBLIC sgraphs_agent_config sgraphs_dds sgraphs_slam
+                      sgraphs_broker sgraphs_descriptor sgraphs_sim
                       spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)
 sgraphs_warnings(sgraphs_agent_daemon)
 

@@ -78,6 +78,30 @@ std::map<std::string, Setter> keyTable(AgentConfig& c) {
       {"input.robot", bind(&c.input.robot)},
       {"input.path", bind(&c.input.path)},
       {"input.rate", bind(&c.input.rate)},
+      {"input.start_unix_s", bind(&c.input.start_unix_s)},
+      {"publish.angle_deg", bind(&c.publish.angle_deg)},
+      {"publish.distance_m", bind(&c.publish.distance_m)},
+      {"publish.extent_m", bind(&c.publish.extent_m)},
+      {"publish.descriptor_keyframes", bind(&c.publish.descriptor_keyframes)},
+      {"publish.descriptor_shift_m", bind(&c.publish.descriptor_shift_m)},
+      {"publish.broker_period_s", bind(&c.publish.broker_period_s)},
+      {"slam.keyframe_distance_m", bind(&c.slam.keyframer.min_distance_m)},
+      {"slam.keyframe_angle_deg", bind(&c.slam.keyframer.min_angle_deg)},
+      {"slam.voxel_m", bind(&c.slam.planes.voxel_m)},
+      {"slam.ransac_distance_m", bind(&c.slam.planes.ransac_distance_m)},
+      {"slam.min_room_width_m", bind(&c.slam.rooms.min_room_width_m)},
+      {"slam.min_corridor_width_m", bind(&c.slam.rooms.min_corridor_width_m)},
+      {"slam.window_keyframes", bind(&c.slam.backend.window_keyframes)},
+      {"slam.full_every_keyframes", bind(&c.slam.backend.full_every_keyframes)},
+      {"slam.asynchronous", bind(&c.slam.backend.asynchronous)},
+      {"broker.descriptor_threshold", bind(&c.broker.descriptor_threshold)},
+      {"broker.candidates_per_room", bind(&c.broker.candidates_per_room)},
+      {"broker.max_fitness", bind(&c.broker.max_fitness)},
+      {"broker.min_inlier_ratio", bind(&c.broker.min_inlier_ratio)},
+      {"broker.geometry_voxel_m", bind(&c.broker.geometry_voxel_m)},
+      {"broker.max_geometry_bytes", bind(&c.broker.max_geometry_bytes)},
+      {"broker.consistency_translation_m", bind(&c.broker.consistency_translation_m)},
+      {"broker.consistency_rotation_deg", bind(&c.broker.consistency_rotation_deg)},
       {"dds.domain_id", bind(&c.dds.domain_id)},
       {"dds.shared_memory", bind(&c.dds.shared_memory)},
       {"dds.multicast", bind(&c.dds.multicast)},
@@ -150,6 +174,16 @@ std::string check(const AgentConfig& c) {
   if (c.agent.stats_period_s <= 0.0) return "agent.stats_period_s: must be > 0";
   if (!kLevels.count(c.log.level)) return "log.level: must be trace, debug, info, warn, error or off";
   if (c.output.dir.empty()) return "output.dir: must not be empty";
+  if (c.publish.broker_period_s <= 0.0) return "publish.broker_period_s: must be > 0";
+  if (c.publish.descriptor_keyframes < 1) return "publish.descriptor_keyframes: must be >= 1";
+  if (c.slam.keyframer.min_distance_m <= 0.0) return "slam.keyframe_distance_m: must be > 0";
+  if (c.slam.planes.voxel_m <= 0.0) return "slam.voxel_m: must be > 0";
+  if (c.broker.descriptor_threshold <= 0.0 || c.broker.descriptor_threshold >= 1.0) {
+    return "broker.descriptor_threshold: must be in (0, 1)";
+  }
+  if (c.broker.min_inlier_ratio < 0.0 || c.broker.min_inlier_ratio > 1.0) {
+    return "broker.min_inlier_ratio: must be in [0, 1]";
+  }
   if (c.synthetic.rooms < 0 || c.synthetic.planes < 0 || c.synthetic.geometry_points < 0) {
     return "synthetic: counts must be >= 0";
   }

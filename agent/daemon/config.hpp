@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "agent/slam/slam_config.hpp"
+#include "broker/broker_config.hpp"
 #include "common/dds/dds_config.hpp"
 #include "common/dds/validation.hpp"
 
@@ -27,6 +29,18 @@ struct InputSection {
   std::string robot;              // robot of the scenario this agent is
   std::string path;               // dataset directory (input.type: dataset)
   double rate = 1.0;              // replay speed; 0 = as fast as possible
+  double start_unix_s = 0.0;      // wall-clock instant of robot time 0 (shared by agents that
+                                  // start together); 0 = when this agent starts
+};
+
+// When our own vertices and descriptors are published again (paper §III-D: only on change).
+struct PublishSection {
+  double angle_deg = 1.0;          // a plane's normal turned by more than this
+  double distance_m = 0.02;        // a plane's offset or a room's centre moved by more than this
+  double extent_m = 0.10;          // an extent grew or shrank by more than this
+  int descriptor_keyframes = 3;    // a room's descriptor is rebuilt after this many new keyframes
+  double descriptor_shift_m = 0.10;  // ... or when its centre moved by more than this
+  double broker_period_s = 0.5;    // a broker matching round every this many wall seconds
 };
 
 struct OutputSection {
@@ -54,6 +68,9 @@ struct AgentConfig {
   OutputSection output;
   LogSection log;
   SyntheticSection synthetic;
+  PublishSection publish;
+  slam::SlamConfig slam;
+  broker::BrokerConfig broker;
 };
 
 struct ConfigResult {

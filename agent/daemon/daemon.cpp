@@ -46,6 +46,14 @@ Daemon::Daemon(AgentConfig config)
                              error.message());
   }
   transport_ = std::make_unique<Transport>(config_.dds, config_.limits, config_.agent.name, queue_);
+  if (config_.input.type != "none") {
+    try {
+      session_ = std::make_unique<Session>(config_, *transport_);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("input: ") + e.what());
+    }
+  }
+  clock_start_unix_s_ = config_.input.start_unix_s > 0.0 ? config_.input.start_unix_s : unix_started_s_;
   spdlog::info("agent '{}' on DDS domain {} (interfaces {}, shm {}, multicast {})",
                config_.agent.name, config_.dds.domain_id, fmt::join(config_.dds.interfaces, ","),
                config_.dds.shared_memory ? "on" : "off", config_.dds.multicast ? "on" : "off");
@@ -57,11 +65,38 @@ double Daemon::uptime() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
 }
 
+Inbox& Daemon::inbox() { return session_ ? static_cast<Inbox&>(*session_) : recording_; }
+
+double Daemon::replayClock() const {
+  const double unix_now =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return (unix_now - clock_start_unix_s_) * config_.input.rate;
+}
+
+// Plays every frame that is due on the replay clock; as fast as possible, one frame per call so
+// that DDS events are handled in between.
+void Daemon::playInput() {
+  if (!session_ || input_ended_s_ >= 0.0) return;
+  if (config_.input.rate <= 0.0) {
+    session_->step();
+  } else {
+    const double now = replayClock();
+    while (!session_->ended() && session_->nextStamp() <= now) session_->step();
+  }
+  if (session_->ended()) {
+    session_->finish();
+    input_ended_s_ = uptime();
+    spdlog::info("input ended at robot time {:.1f} s: {} keyframes, {} planes, {} rooms",
+                 session_->robotTime(), session_->keyframes(), session_->planes(), session_->rooms());
+  }
+}
+
 void Daemon::run(const std::atomic<bool>& stop) {
   publishStatus("starting");
   publishSynthetic();
   // With no input to play, the input has ended at once; a bare peer serves until signalled.
-  input_ended_s_ = uptime();
+  if (!session_) input_ended_s_ = uptime();
+  auto next_broker = std::chrono::steady_clock::now();
   const auto status_period = std::chrono::duration<double>(config_.agent.status_period_s);
   auto next_tick = std::chrono::steady_clock::now();
   auto next_stats = next_tick;
@@ -71,6 +106,12 @@ void Daemon::run(const std::atomic<bool>& stop) {
       onTick();
       next_tick = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(status_period);
     }
+    if (session_ && now >= next_broker) {
+      session_->brokerRound(session_->robotTime());
+      next_broker = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(config_.publish.broker_period_s));
+    }
+    playInput();
     if (now >= next_stats) {
       writeOutputs();
       next_stats = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -81,13 +122,21 @@ void Daemon::run(const std::atomic<bool>& stop) {
       spdlog::info("input ended {:.1f} s ago (agent.linger_s): stopping", config_.agent.linger_s);
       break;
     }
-    const auto wait = std::min(next_tick, next_stats) - std::chrono::steady_clock::now();
-    auto timeout = std::chrono::duration_cast<std::chrono::milliseconds>(wait);
-    timeout = std::clamp(timeout, std::chrono::milliseconds(1), std::chrono::milliseconds(100));
-    if (auto event = queue_.pop(timeout)) handle(std::move(*event));
+    // Wait for events until the next thing is due; while replaying as fast as possible, only
+    // drain what is queued.
+    const bool busy = session_ && input_ended_s_ < 0.0 && config_.input.rate <= 0.0;
+    auto timeout = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::min(next_tick, next_stats) - std::chrono::steady_clock::now());
+    timeout = std::clamp(timeout, std::chrono::milliseconds(1), std::chrono::milliseconds(busy ? 1 : 20));
+    if (busy) timeout = std::chrono::milliseconds(0);
+    while (auto event = queue_.pop(timeout)) {
+      handle(std::move(*event));
+      timeout = std::chrono::milliseconds(0);
+    }
   }
   publishStatus("stopping");
   writeOutputs();
+  if (session_) session_->writeOutputs();  // the final map and alignments
 }
 
 void Daemon::handle(Event&& event) {
@@ -105,11 +154,11 @@ void Daemon::handle(Event&& event) {
             if (auto change = peers_.onWriterLost(e.writer, uptime())) {
               spdlog::info("peer {} {}: liveliness lost ({} alive)", change->peer,
                            toString(change->change), peers_.alive().size());
-              inbox_.onPeerLeft(change->peer);
+              inbox().onPeerLeft(change->peer);
             }
           },
           [&](msg::RoomDescriptor& s) {
-            inbox_.onRoomDescriptor(s);
+            inbox().onRoomDescriptor(s);
             const std::string peer = s.agent().to_string();
             if (config_.synthetic.request_geometry && geometry_requested_.insert(peer).second) {
               msg::GeometryRequest request;
@@ -122,9 +171,13 @@ void Daemon::handle(Event&& event) {
               spdlog::info("asked {} for the geometry of room {}", peer, s.room_id());
             }
           },
-          [&](msg::RoomVertex& s) { inbox_.onRoomVertex(s); },
-          [&](msg::PlaneVertex& s) { inbox_.onPlaneVertex(s); },
+          [&](msg::RoomVertex& s) { inbox().onRoomVertex(s); },
+          [&](msg::PlaneVertex& s) { inbox().onPlaneVertex(s); },
           [&](msg::GeometryRequest& s) {
+            if (session_) {
+              session_->onGeometryRequest(s);
+              return;
+            }
             if (config_.synthetic.geometry_points <= 0) return;
             auto geometry = synthetic::geometry(self, s.requester().to_string(), s.room_id(),
                                                 config_.synthetic.geometry_points);
@@ -137,14 +190,21 @@ void Daemon::handle(Event&& event) {
           [&](msg::RoomGeometry& s) {
             spdlog::info("received the geometry of room {} from {} ({} points)", s.room_id(),
                          s.owner().to_string(), s.points_room().size() / 3);
-            inbox_.onRoomGeometry(s);
+            inbox().onRoomGeometry(s);
           },
-          [&](msg::Alignment& s) { inbox_.onAlignment(s); },
+          [&](msg::Alignment& s) { inbox().onAlignment(s); },
       },
       event);
 }
 
-void Daemon::onTick() { publishStatus(input_ended_s_ >= 0.0 ? "serving" : "mapping"); }
+void Daemon::onTick() {
+  publishStatus(input_ended_s_ >= 0.0 ? "serving" : "mapping");
+  if (session_ && input_ended_s_ < 0.0) {
+    spdlog::info("robot time {:.1f} s: {} keyframes, {} planes, {} rooms, {} peers",
+                 session_->robotTime(), session_->keyframes(), session_->planes(), session_->rooms(),
+                 peers_.alive().size());
+  }
+}
 
 void Daemon::publishStatus(const std::string& state) {
   msg::AgentStatus status;
@@ -153,6 +213,11 @@ void Daemon::publishStatus(const std::string& state) {
   status.stamp_s(uptime());
   status.state(state);
   status.peers(static_cast<std::uint32_t>(peers_.alive().size()));
+  if (session_) {
+    status.keyframes(static_cast<std::uint32_t>(session_->keyframes()));
+    status.rooms(static_cast<std::uint32_t>(session_->rooms()));
+    status.planes(static_cast<std::uint32_t>(session_->planes()));
+  }
   const auto total = transport_->traffic().total();
   status.bytes_sent(total.bytes_sent);
   status.bytes_received(total.bytes_received);
@@ -207,7 +272,7 @@ void Daemon::writeOutputs() const {
   stats["rejected_total"] = transport_->rejected().total();
   const fs::path dir(config_.output.dir);
   writeAtomically(dir / "stats.json", stats.dump(1));
-  writeAtomically(dir / "received.json", inbox_.toJson());
+  if (!session_) writeAtomically(dir / "received.json", recording_.toJson());
 }
 
 }  // namespace sgraphs::agent

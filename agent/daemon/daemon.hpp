@@ -13,6 +13,7 @@
 #include "agent/daemon/event_queue.hpp"
 #include "agent/daemon/inbox.hpp"
 #include "agent/daemon/peer_table.hpp"
+#include "agent/daemon/session.hpp"
 #include "agent/daemon/transport.hpp"
 
 namespace sgraphs::agent {
@@ -33,6 +34,10 @@ class Daemon {
   void publishSynthetic();
   void writeOutputs() const;
   double uptime() const;
+  // Robot time now on the replay clock (input.rate, input.start_unix_s).
+  double replayClock() const;
+  void playInput();
+  Inbox& inbox();
 
   AgentConfig config_;
   std::uint64_t incarnation_;
@@ -41,9 +46,11 @@ class Daemon {
   EventQueue<Event> queue_;
   std::unique_ptr<Transport> transport_;
   PeerTable peers_;
-  RecordingInbox inbox_;
+  RecordingInbox recording_;          // bare peers and synthetic input: what arrived
+  std::unique_ptr<Session> session_;  // input.type sim | dataset
   std::set<std::string> geometry_requested_;  // peers whose first room we asked for
   double input_ended_s_ = -1.0;               // uptime at which the input ended; <0 = running
+  double clock_start_unix_s_ = 0.0;           // wall-clock instant of robot time 0
 };
 
 }  // namespace sgraphs::agent

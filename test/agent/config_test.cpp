@@ -42,6 +42,30 @@ TEST(Config, DefaultsFileMatchesStructDefaults) {
   EXPECT_EQ(from_file.output.dir, in_code.output.dir);
   EXPECT_EQ(from_file.log.level, in_code.log.level);
   EXPECT_EQ(from_file.synthetic.rooms, in_code.synthetic.rooms);
+  EXPECT_EQ(from_file.input.start_unix_s, in_code.input.start_unix_s);
+  EXPECT_EQ(from_file.publish.angle_deg, in_code.publish.angle_deg);
+  EXPECT_EQ(from_file.publish.distance_m, in_code.publish.distance_m);
+  EXPECT_EQ(from_file.publish.extent_m, in_code.publish.extent_m);
+  EXPECT_EQ(from_file.publish.descriptor_keyframes, in_code.publish.descriptor_keyframes);
+  EXPECT_EQ(from_file.publish.descriptor_shift_m, in_code.publish.descriptor_shift_m);
+  EXPECT_EQ(from_file.publish.broker_period_s, in_code.publish.broker_period_s);
+  EXPECT_EQ(from_file.slam.keyframer.min_distance_m, in_code.slam.keyframer.min_distance_m);
+  EXPECT_EQ(from_file.slam.keyframer.min_angle_deg, in_code.slam.keyframer.min_angle_deg);
+  EXPECT_EQ(from_file.slam.planes.voxel_m, in_code.slam.planes.voxel_m);
+  EXPECT_EQ(from_file.slam.planes.ransac_distance_m, in_code.slam.planes.ransac_distance_m);
+  EXPECT_EQ(from_file.slam.rooms.min_room_width_m, in_code.slam.rooms.min_room_width_m);
+  EXPECT_EQ(from_file.slam.rooms.min_corridor_width_m, in_code.slam.rooms.min_corridor_width_m);
+  EXPECT_EQ(from_file.slam.backend.window_keyframes, in_code.slam.backend.window_keyframes);
+  EXPECT_EQ(from_file.slam.backend.full_every_keyframes, in_code.slam.backend.full_every_keyframes);
+  EXPECT_EQ(from_file.slam.backend.asynchronous, in_code.slam.backend.asynchronous);
+  EXPECT_EQ(from_file.broker.descriptor_threshold, in_code.broker.descriptor_threshold);
+  EXPECT_EQ(from_file.broker.candidates_per_room, in_code.broker.candidates_per_room);
+  EXPECT_EQ(from_file.broker.max_fitness, in_code.broker.max_fitness);
+  EXPECT_EQ(from_file.broker.min_inlier_ratio, in_code.broker.min_inlier_ratio);
+  EXPECT_EQ(from_file.broker.geometry_voxel_m, in_code.broker.geometry_voxel_m);
+  EXPECT_EQ(from_file.broker.max_geometry_bytes, in_code.broker.max_geometry_bytes);
+  EXPECT_EQ(from_file.broker.consistency_translation_m, in_code.broker.consistency_translation_m);
+  EXPECT_EQ(from_file.broker.consistency_rotation_deg, in_code.broker.consistency_rotation_deg);
   // The default keeps DDS on loopback: nothing leaves the host unless configured.
   EXPECT_EQ(from_file.dds.interfaces, std::vector<std::string>{"127.0.0.1"});
 }

@@ -1,0 +1,82 @@
+// One robot's mapping session inside the daemon: plays the input (SensorSource), runs the local
+// S-Graph, publishes what changed, and runs the Graph Broker on peers' samples. Everything here
+// runs on the daemon's owner thread, in order (DESIGN §3).
+#pragma once
+
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "agent/daemon/config.hpp"
+#include "agent/daemon/inbox.hpp"
+#include "agent/daemon/transport.hpp"
+#include "agent/slam/sgraph.hpp"
+#include "broker/graph_broker.hpp"
+#include "sim/sensor_source.hpp"
+
+namespace sgraphs::agent {
+
+struct FoundAlignment {
+  broker::Alignment alignment;
+  double first_found_s = 0.0;  // robot time of the first accepted revision
+};
+
+class Session : public Inbox {
+ public:
+  // Throws std::runtime_error naming the scenario/dataset/robot when the input cannot start.
+  Session(const AgentConfig& config, Transport& transport);
+  ~Session() override;
+
+  // Robot time of the next odometry frame; +inf once the input has ended.
+  double nextStamp() const;
+  bool ended() const { return !pending_; }
+  // Processes the next frame (a keyframe triggers the per-keyframe step and publishing).
+  void step();
+  // One broker round at robot time now_s: geometry requests and alignments go out.
+  void brokerRound(double now_s);
+  // After the input: final optimisation, last publication, outputs in output.dir.
+  void finish();
+  void writeOutputs() const;
+
+  double robotTime() const { return robot_time_s_; }
+  std::size_t keyframes() const { return sgraph_->keyframes().size(); }
+  std::size_t rooms() const { return sgraph_->rooms().size(); }
+  std::size_t planes() const { return sgraph_->planes().size(); }
+
+  // Inbox: validated peer samples.
+  void onRoomDescriptor(const msg::RoomDescriptor& s) override;
+  void onRoomVertex(const msg::RoomVertex& s) override;
+  void onPlaneVertex(const msg::PlaneVertex& s) override;
+  void onRoomGeometry(const msg::RoomGeometry& s) override;
+  void onAlignment(const msg::Alignment& s) override;
+  void onPeerLeft(const std::string&) override {}
+  void onGeometryRequest(const msg::GeometryRequest& s);
+
+ private:
+  void publishMap();
+  void updateRoomDescriptors();
+
+  const AgentConfig& config_;
+  Transport& transport_;
+  std::unique_ptr<sim::SensorSource> source_;
+  std::optional<sim::SensorFrame> pending_;
+  std::unique_ptr<slam::SGraph> sgraph_;
+  broker::GraphBroker broker_;
+  double robot_time_s_ = 0.0;
+
+  // What was last published per id, so that only changes beyond a tolerance go out.
+  std::map<int, slam::PlaneLandmark> published_planes_;
+  std::map<int, slam::Room> published_rooms_;
+  struct DescriptorState {
+    std::uint32_t revision = 0;
+    std::size_t keyframes = 0;
+    Vector3 centre_map = Vector3::Zero();
+  };
+  std::map<int, DescriptorState> descriptors_;
+  std::map<std::string, FoundAlignment> alignments_;          // ours, by peer
+  std::map<std::string, broker::Alignment> peer_alignments_;  // theirs of us, by peer
+};
+
+}  // namespace sgraphs::agent
