@@ -56,7 +56,7 @@ broker:                  # the Graph Broker (broker/broker_config.hpp)
   descriptor_threshold: 0.13   # Scan Context distance below which rooms are candidates
   candidates_per_room: 5
   max_fitness: 0.5       # VGICP fitness d_t
-  min_inlier_ratio: 0.6
+  min_inlier_ratio: 0.85
   geometry_voxel_m: 0.1  # room keyframe voxel (m)
   max_geometry_bytes: 524288   # larger RoomGeometry samples from peers are rejected
   consistency_translation_m: 0.3
