@@ -15,7 +15,7 @@ namespace sgraphs::broker {
 struct RoomRegistrationConfig {
   RegistrationSettings coarse = [] {
     RegistrationSettings s;
-    s.downsampling_resolution_m = 0.1;
+    s.downsampling_resolution_m = 0.2;
     s.voxel_resolution_m = 0.6;
     s.voxel_search = VoxelSearch::kDirect7;
     s.max_iterations = 30;
@@ -23,7 +23,7 @@ struct RoomRegistrationConfig {
   }();
   RegistrationSettings fine = [] {
     RegistrationSettings s;
-    s.downsampling_resolution_m = 0.1;
+    s.downsampling_resolution_m = 0.2;
     s.voxel_resolution_m = 0.25;
     s.voxel_search = VoxelSearch::kDirect7;
     s.max_correspondence_distance_m = 0.2;  // inliers: within 20 cm of a target voxel mean
@@ -44,7 +44,7 @@ struct BrokerConfig {
   double square_tolerance_m = 0.6;       // |size_x - size_y| below this: try +-90 deg too (m)
 
   // Geometry exchange.
-  double geometry_voxel_m = 0.1;            // voxel of the room keyframe that is sent (m)
+  double geometry_voxel_m = 0.2;            // voxel of the room keyframe that is sent (m)
   double geometry_resolution_m = 0.01;      // quantisation step of the sent points (m)
   std::size_t max_geometry_bytes = 512 * 1024;  // larger RoomGeometry samples are rejected
   double geometry_retry_s = 5.0;            // re-request if no answer after this (s)

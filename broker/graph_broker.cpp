@@ -64,9 +64,11 @@ bool GraphBroker::setOwnRoom(const OwnRoom& room) {
   if (room.points_room.empty() || !isRigid(room.T_map_room)) return false;
   OwnEntry entry;
   entry.room = room;
+  if (entry.room.size_m.isZero()) entry.room.size_m = extentOf(room.points_room);
+  // The descriptor from the room keyframe as given (paper: 0.1 m voxels); what is sent and
+  // registered is coarser, as small as validation allows.
+  entry.descriptor = ScanContext::fromPoints(room.points_room, config_.descriptor);
   entry.room.points_room = voxelDownsample(room.points_room, config_.geometry_voxel_m);
-  if (entry.room.size_m.isZero()) entry.room.size_m = extentOf(entry.room.points_room);
-  entry.descriptor = ScanContext::fromPoints(entry.room.points_room, config_.descriptor);
   entry.compact = encodeScanContext(entry.descriptor);
   entry.geometry = encodeRoomCloud(entry.room.points_room, config_.geometry_resolution_m);
   entry.target = prepareRoomTarget(entry.room.points_room, config_.registration);
