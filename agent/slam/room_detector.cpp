@@ -148,6 +148,14 @@ std::vector<Room> detectRooms(const std::vector<PlaneLandmark>& planes,
       if (cu_p < P.span_lo - m || cu_p > P.span_hi + m) continue;
       if (cu_q < Q.span_lo - m || cu_q > Q.span_hi + m) continue;
       const double p_len = P.span_hi - P.span_lo, q_len = Q.span_hi - Q.span_lo;
+      // Each wall runs along most of its side of the room (doorways aside): a clutter face
+      // parallel to a wall is too short to stand in for it.
+      const double f = config.min_wall_fraction;
+      if (totalLength(planeOf(P.plane_a)) < f * Q.width_m ||
+          totalLength(planeOf(P.plane_b)) < f * Q.width_m ||
+          totalLength(planeOf(Q.plane_a)) < f * P.width_m ||
+          totalLength(planeOf(Q.plane_b)) < f * P.width_m)
+        continue;
       if (p_len > Q.width_m + 2.0 * m + 0.5 || q_len > P.width_m + 2.0 * m + 0.5) continue;
       int inside = 0;
       for (const Vector3& k : keyframes)

@@ -50,6 +50,7 @@ struct RoomDetectorConfig {
   int min_keyframes_inside = 1;         // free space confirmed by the robot's own path
   double corridor_min_aspect = 2.5;     // two-wall room: overlap length >= aspect * width
   double centre_margin_m = 0.3;         // a four-wall centre must lie inside both pairs' spans
+  double min_wall_fraction = 0.5;       // a four-wall room's wall covers this much of its side
 };
 
 struct RoomMapperConfig {
