@@ -82,6 +82,8 @@ struct BrokerConfig {
   // many four-wall rooms, nothing is accepted (two robots' first rooms in a corridor of identical rooms
   // match each other perfectly).
   int min_rooms_each = 2;
+
+  std::size_t max_rejected_kept = 2000;  // rejected() keeps about this many recent records
 };
 
 }  // namespace sgraphs::broker

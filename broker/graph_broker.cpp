@@ -61,7 +61,7 @@ GraphBroker::GraphBroker(BrokerConfig config) : config_(std::move(config)) {}
 // --- own rooms -------------------------------------------------------------------------------
 
 bool GraphBroker::setOwnRoom(const OwnRoom& room) {
-  if (room.points_room.empty() || !isRigid(room.T_map_room)) return false;
+  if (room.points_room.empty() || room.room_id < 0 || !isRigid(room.T_map_room)) return false;
   OwnEntry entry;
   entry.room = room;
   if (entry.room.size_m.isZero()) entry.room.size_m = extentOf(room.points_room);
@@ -105,6 +105,7 @@ std::optional<PeerRoomDescriptor> GraphBroker::ownDescriptor(RoomId room_id) con
   d.agent = config_.self_agent;
   d.room_id = room_id;
   d.revision = e.room.revision;
+  d.stamp_s = e.room.stamp_s;
   d.T_map_room = e.room.T_map_room;
   d.descriptor = e.compact;
   d.kind = e.room.kind;
@@ -128,6 +129,7 @@ bool GraphBroker::dropSample(const std::string& reason) {
 bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
   if (d.agent.empty()) return dropSample("descriptor_agent");
   if (d.agent == config_.self_agent) return dropSample("descriptor_own_agent");
+  if (d.room_id < 0) return dropSample("descriptor_id");
   if (d.kind != RoomKind::kTwoWall && d.kind != RoomKind::kFourWall) {
     return dropSample("descriptor_kind");
   }
@@ -458,6 +460,10 @@ void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
 void GraphBroker::reject(BrokerOutput& out, RejectedCandidate candidate) {
   out.rejected.push_back(candidate);
   rejected_.push_back(std::move(candidate));
+  // A long run keeps re-deciding: keep the most recent records only.
+  if (rejected_.size() > std::max<std::size_t>(config_.max_rejected_kept, 1)) {
+    rejected_.erase(rejected_.begin(), rejected_.begin() + static_cast<std::ptrdiff_t>(rejected_.size() / 2));
+  }
 }
 
 std::optional<Alignment> GraphBroker::alignment(const std::string& peer) const {

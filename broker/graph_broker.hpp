@@ -63,7 +63,7 @@ class GraphBroker {
   std::optional<Alignment> alignment(const std::string& peer) const;
   // Validated room matches with a peer (accepted into an alignment or not).
   std::vector<MatchHypothesis> hypotheses(const std::string& peer) const;
-  const std::vector<RejectedCandidate>& rejected() const { return rejected_; }
+  const std::vector<RejectedCandidate>& rejected() const { return rejected_; }  // recent ones
   // Rejected input samples per reason (descriptor_size, descriptor_non_finite,
   // geometry_too_large, ...).
   const std::map<std::string, std::uint64_t>& counters() const { return counters_; }

@@ -25,8 +25,9 @@ enum class RoomKind : std::uint8_t {
 
 // A room of this agent, as the S-Graph front end hands it over.
 struct OwnRoom {
-  RoomId room_id = 0;
+  RoomId room_id = 0;                                // >= 0
   std::uint32_t revision = 0;                        // bumped when the room changed enough
+  double stamp_s = 0.0;                              // robot time of this revision (s)
   Isometry3 T_map_room = Isometry3::Identity();      // room frame: centre at floor height,
                                                      // axes parallel to the map frame
   PointCloud points_room;                            // the room keyframe (room frame)

@@ -184,6 +184,10 @@ TEST(GraphBroker, BadSamplesAreRejectedAndCounted) {
   auto own = good;
   own.agent = "a";
   EXPECT_FALSE(s.a.onPeerDescriptor(own));
+  auto bad_id = good;
+  bad_id.room_id = -4;
+  EXPECT_FALSE(s.a.onPeerDescriptor(bad_id));
+  EXPECT_EQ(s.a.counters().at("descriptor_id"), 1u);
   EXPECT_EQ(s.a.counters().at("descriptor_size"), 2u);
   EXPECT_EQ(s.a.counters().at("descriptor_non_finite"), 1u);
   EXPECT_EQ(s.a.counters().at("descriptor_pose"), 1u);
