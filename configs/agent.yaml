@@ -39,6 +39,7 @@ publish:                 # our vertices go out again only when they changed (pap
   extent_m: 0.10         # an extent changed more than this (m)
   descriptor_keyframes: 3    # rebuild a room's descriptor after this many new keyframes in it
   descriptor_shift_m: 0.10   # ... or when its centre moved more than this (m)
+  room_keyframe_voxel_m: 0.1 # voxel of the room keyframe (union of the room's keyframe clouds)
   broker_period_s: 0.5   # one Graph Broker matching round per this many wall seconds
 
 slam:                    # the local S-Graph (agent/slam/slam_config.hpp has every knob)
@@ -57,7 +58,7 @@ broker:                  # the Graph Broker (broker/broker_config.hpp)
   candidates_per_room: 5
   max_fitness: 0.5       # VGICP fitness d_t
   min_inlier_ratio: 0.85
-  geometry_voxel_m: 0.1  # room keyframe voxel (m)
+  geometry_voxel_m: 0.2  # voxel of the room geometry sent to a peer that asks (m)
   max_geometry_bytes: 524288   # larger RoomGeometry samples from peers are rejected
   consistency_translation_m: 0.3
   consistency_rotation_deg: 3.0

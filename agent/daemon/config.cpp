@@ -85,6 +85,7 @@ std::map<std::string, Setter> keyTable(AgentConfig& c) {
       {"publish.descriptor_keyframes", bind(&c.publish.descriptor_keyframes)},
       {"publish.descriptor_shift_m", bind(&c.publish.descriptor_shift_m)},
       {"publish.broker_period_s", bind(&c.publish.broker_period_s)},
+      {"publish.room_keyframe_voxel_m", bind(&c.publish.room_keyframe_voxel_m)},
       {"slam.keyframe_distance_m", bind(&c.slam.keyframer.min_distance_m)},
       {"slam.keyframe_angle_deg", bind(&c.slam.keyframer.min_angle_deg)},
       {"slam.voxel_m", bind(&c.slam.planes.voxel_m)},
@@ -177,6 +178,7 @@ std::string check(const AgentConfig& c) {
   if (c.publish.broker_period_s <= 0.0) return "publish.broker_period_s: must be > 0";
   if (c.publish.descriptor_keyframes < 1) return "publish.descriptor_keyframes: must be >= 1";
   if (c.slam.keyframer.min_distance_m <= 0.0) return "slam.keyframe_distance_m: must be > 0";
+  if (c.publish.room_keyframe_voxel_m <= 0.0) return "publish.room_keyframe_voxel_m: must be > 0";
   if (c.slam.planes.voxel_m <= 0.0) return "slam.voxel_m: must be > 0";
   if (c.broker.descriptor_threshold <= 0.0 || c.broker.descriptor_threshold >= 1.0) {
     return "broker.descriptor_threshold: must be in (0, 1)";

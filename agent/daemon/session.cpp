@@ -108,7 +108,7 @@ void Session::updateRoomDescriptors() {
     own.room_id = room.id;
     own.revision = state.revision + 1;
     own.T_map_room = room.T_map_room();
-    own.points_room = buildRoomKeyframe(scans, own.T_map_room, {config_.broker.geometry_voxel_m, std::nullopt});
+    own.points_room = buildRoomKeyframe(scans, own.T_map_room, {config_.publish.room_keyframe_voxel_m, std::nullopt});
     own.kind = room.kind == slam::RoomKind::kFourWall ? broker::RoomKind::kFourWall
                                                        : broker::RoomKind::kTwoWall;
     own.size_m = Eigen::Vector2d(room.length_m, room.width_m);

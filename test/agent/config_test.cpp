@@ -49,6 +49,7 @@ TEST(Config, DefaultsFileMatchesStructDefaults) {
   EXPECT_EQ(from_file.publish.descriptor_keyframes, in_code.publish.descriptor_keyframes);
   EXPECT_EQ(from_file.publish.descriptor_shift_m, in_code.publish.descriptor_shift_m);
   EXPECT_EQ(from_file.publish.broker_period_s, in_code.publish.broker_period_s);
+  EXPECT_EQ(from_file.publish.room_keyframe_voxel_m, in_code.publish.room_keyframe_voxel_m);
   EXPECT_EQ(from_file.slam.keyframer.min_distance_m, in_code.slam.keyframer.min_distance_m);
   EXPECT_EQ(from_file.slam.keyframer.min_angle_deg, in_code.slam.keyframer.min_angle_deg);
   EXPECT_EQ(from_file.slam.planes.voxel_m, in_code.slam.planes.voxel_m);
