@@ -43,7 +43,6 @@ bool between(const Plane& a, const Plane& b, const Vector3& p) {
 // between a room's walls must not hide the room.)
 bool blocked(const std::vector<PlaneLandmark>& planes, const PlaneLandmark& a,
              const PlaneLandmark& b, const WallPair& pair, double cos_tol) {
-  const Vector3 u = alongWall(a.plane_map);
   const double needed = 0.7 * (pair.span_hi - pair.span_lo);
   for (const PlaneLandmark& k : planes) {
     if (k.id == a.id || k.id == b.id || k.kind != PlaneKind::kVertical || !k.active() ||
@@ -55,7 +54,6 @@ bool blocked(const std::vector<PlaneLandmark>& planes, const PlaneLandmark& a,
     double covered = 0.0;
     for (const auto& [s0, s1] : wallIntervals(a.plane_map, k.segments_map))
       covered += std::max(0.0, std::min(s1, pair.span_hi) - std::max(s0, pair.span_lo));
-    (void)u;
     if (covered >= needed) return true;
   }
   return false;

@@ -23,7 +23,13 @@ void RoomMapper::update(std::vector<Room> detections) {
     double best_distance = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < known_.size(); ++i) {
       if (claimed[i]) continue;
-      const double distance = (known_[i].centre_map - room.centre_map).head<2>().norm();
+      Eigen::Vector2d offset = (known_[i].centre_map - room.centre_map).head<2>();
+      // A corridor's centre slides along its axis as more of it is seen: compare across it.
+      if (room.kind == RoomKind::kTwoWall && known_[i].kind == RoomKind::kTwoWall) {
+        const Eigen::Vector2d axis = room.axis_map.head<2>().normalized();
+        offset -= offset.dot(axis) * axis;
+      }
+      const double distance = offset.norm();
       const int shared = sharedPlanes(known_[i], room);
       // A two-wall room that became four-wall keeps its id (it shares its two planes).
       const int needed = std::min(config_.min_shared_planes,

@@ -8,6 +8,9 @@
 // Frames are any struct with `stamp_s` and `T_odom_sensor` (e.g. sim::SensorFrame), so the
 // S-Graph does not depend on the simulator. The map frame is the odometry frame of the first
 // keyframe (DESIGN §4: each agent's map frame A_i is its odometry origin).
+//
+// Peer vertices (issue 6) fit in as they are: PlaneLandmark and Room carry source_agent, and
+// BackendGraph::plane_fixed lets imported planes enter the problem as constants or variables.
 #pragma once
 
 #include <memory>

@@ -242,6 +242,21 @@ TEST(RoomMapper, KeepsIdsAcrossUpdatesAndUpgradesACorridor) {
   EXPECT_NE(mapper.rooms()[1].id, id);
 }
 
+TEST(RoomMapper, ACorridorKeepsItsIdWhileItsCentreSlidesAlongTheAxis) {
+  RoomMapper mapper{RoomMapperConfig{}};
+  Room corridor;
+  corridor.kind = RoomKind::kTwoWall;
+  corridor.planes = {0, 1, -1, -1};
+  corridor.axis_map = Vector3::UnitX();
+  corridor.centre_map = {3.0, 1.0, 0.0};
+  mapper.update({corridor});
+  const int id = mapper.rooms()[0].id;
+  corridor.centre_map = {6.0, 1.02, 0.0};  // 3 m further along: more of it was seen
+  mapper.update({corridor});
+  ASSERT_EQ(mapper.rooms().size(), 1u);
+  EXPECT_EQ(mapper.rooms()[0].id, id);
+}
+
 TEST(SGraph, WalkThroughTwoRoomsWithDriftingOdometry) {
   // Rooms a [0,5]x[0,4] and b [5.2,10]x[0,4] joined by a doorway; the robot walks along y = 2.
   // Odometry under-reports distance by 3 % and turns 1 deg per 5 m; the walls correct it.
