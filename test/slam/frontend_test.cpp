@@ -5,7 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "agent/slam/keyframer.hpp"
+#include "agent/slam/outputs.hpp"
 #include "agent/slam/plane_extractor.hpp"
 #include "agent/slam/plane_mapper.hpp"
 #include "agent/slam/room_detector.hpp"
@@ -44,6 +50,18 @@ bool hasPlane(const std::vector<PlaneDetection>& detections, const Isometry3& T_
         std::abs(p.plane_keyframe.d - expected.d) < d_tol_m)
       return true;
   return false;
+}
+
+TEST(Keyframer, DistanceAndAngleGates) {
+  KeyframerConfig config;  // 1 m / 15 deg
+  Keyframer keyframer(config);
+  EXPECT_TRUE(keyframer.isKeyframe(makePose(0, 0, 0, 0)));  // the first pose always is
+  keyframer.accept(makePose(0, 0, 0, 0));
+  EXPECT_FALSE(keyframer.isKeyframe(makePose(0.9, 0, 0, 0.2)));
+  EXPECT_TRUE(keyframer.isKeyframe(makePose(1.0, 0, 0, 0)));
+  EXPECT_TRUE(keyframer.isKeyframe(makePose(0, 0, 0, 16.0 * M_PI / 180.0)));
+  keyframer.accept(makePose(1.0, 0, 0, 0));
+  EXPECT_FALSE(keyframer.isKeyframe(makePose(1.5, 0.5, 0, 0.1)));  // measured from the last one
 }
 
 TEST(PlaneExtractor, FindsTheFourWallsFloorAndCeilingOfARoom) {
@@ -302,6 +320,29 @@ TEST(SGraph, WalkThroughTwoRoomsWithDriftingOdometry) {
     EXPECT_EQ(r.source_agent, "a");
   }
   EXPECT_GE(graph.floor().plane, 0);
+
+  // Outputs (DESIGN §8): one TUM line per keyframe / odometry frame, rooms in map.json.
+  const auto dir = std::filesystem::temp_directory_path() / "sgraphs_slam_outputs_test";
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(writeOutputs(dir.string(), graph.snapshot(), graph.odometry()));
+  auto lines = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    size_t n = 0;
+    for (std::string line; std::getline(in, line);) n += !line.empty();
+    return n;
+  };
+  EXPECT_EQ(lines(dir / "trajectory.tum"), graph.keyframes().size());
+  EXPECT_EQ(lines(dir / "odometry.tum"), graph.odometry().size());
+  std::ifstream map_in(dir / "map.json");
+  const nlohmann::json map = nlohmann::json::parse(map_in);
+  EXPECT_EQ(map.at("rooms").size(), 2u);
+  EXPECT_EQ(map.at("rooms").at(0).at("source_agent"), "a");
+  EXPECT_EQ(map.at("rooms").at(0).at("kind"), "four_wall");
+  std::ifstream svg_in(dir / "map.svg");
+  const std::string svg((std::istreambuf_iterator<char>(svg_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("<polyline"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
