@@ -53,8 +53,9 @@ struct BrokerConfig {
   // Match validation (paper §III-C).
   RoomRegistrationConfig registration;
   double max_fitness = 0.5;               // d_t: mean Mahalanobis term of the fine VGICP
-  // Peer points within 20 cm of our geometry. Same room, both walked through: >= 0.98 in the
-  // sim; a different room of the same size and furniture count: ~0.76.
+                                          // (0.07-0.10 right or wrong: a sanity bound)
+  // Peer points within 20 cm of our geometry. Same room, both walked through: 0.97-0.99 in
+  // the sim; a different room of the same size and furniture count: <= 0.69.
   double min_inlier_ratio = 0.85;
   double max_centre_offset_m = 1.5;       // |t| of T_selfroom_peerroom: centres estimated by
                                           // both agents cannot be farther apart (m)

@@ -166,8 +166,9 @@ TEST(SimulatedBroker, OfficeFloorAlignsOnTheSharedRoomOnly) {
   const SimRun run = simulate("office_4", 1);
   GraphBroker a(configFor("a")), b(configFor("b"));
   const Outcome outcome = play(run, a, b);
+  std::printf("%s", test::describeHypotheses(a, "b").c_str());
   EXPECT_EQ(outcome.wrong_accepted, 0) << test::describeRejections(a);
-  ASSERT_TRUE(outcome.a_b.has_value()) << test::describeHypotheses(a, "b");
+  ASSERT_TRUE(outcome.a_b.has_value());
   const double t_err = test::translationError(outcome.a_b->T_self_peer, run.T_a_b);
   const double r_err = test::rotationErrorDeg(outcome.a_b->T_self_peer, run.T_a_b);
   std::printf("office_4 a-b: T_a_b error %.3f m %.3f deg, rooms %zu, requests %lu\n", t_err, r_err,
@@ -186,11 +187,16 @@ TEST_P(SymmetricCorridor, AWrongAlignmentIsNeverAccepted) {
   GraphBroker a(configFor("a")), b(configFor("b"));
   const Outcome outcome = play(run, a, b);
   if (GetParam() == 1) printDistances("symmetric_corridor", run, a, b);
-  std::printf("symmetric_corridor seed %lu: a-b %s, b-a %s, %lu hypotheses, %lu requests\n",
+  std::map<std::string, int> reasons;
+  for (const auto& r : a.rejected()) ++reasons[r.reason];
+  for (const auto& [reason, count] : reasons) std::printf("  a rejected %s: %d\n", reason.c_str(), count);
+  double best_inliers = 0.0;
+  for (const auto& h : a.hypotheses("b")) best_inliers = std::max(best_inliers, h.inlier_ratio);
+  std::printf("symmetric_corridor seed %lu: a-b %s, b-a %s, %lu hypotheses (best inlier ratio "
+              "%.4f), %lu requests\n",
               static_cast<unsigned long>(GetParam()), outcome.a_b ? "aligned" : "none",
-              outcome.b_a ? "aligned" : "none",
-              static_cast<unsigned long>(a.stats().hypotheses),
-              static_cast<unsigned long>(a.stats().geometry_requests_sent));
+              outcome.b_a ? "aligned" : "none", static_cast<unsigned long>(a.stats().hypotheses),
+              best_inliers, static_cast<unsigned long>(a.stats().geometry_requests_sent));
   EXPECT_EQ(outcome.wrong_accepted, 0);
   // The rooms really are look-alikes: matches were found (and refused), not missed.
   EXPECT_GE(a.stats().hypotheses, 2u);
