@@ -138,6 +138,7 @@ void Session::publishMap() {
     if (sent != published_rooms_.end() && !roomChanged(room, sent->second, tol)) continue;
     if (transport_.publish(wire::toMsg(room, config_.agent.name, robot_time_s_))) {
       published_rooms_[room.id] = room;
+      room_first_seen_s_.try_emplace(room.id, robot_time_s_);
     }
   }
 }
@@ -157,6 +158,7 @@ void Session::brokerRound(double now_s) {
                  "yaw {:.1f} deg", alignment.peer, first ? "found" : "refined", alignment.revision,
                  alignment.rooms.size(), t.x(), t.y(), t.z(), yawOf(alignment.T_self_peer) * 180.0 / M_PI);
   }
+  if (!out.alignments.empty() || !alignments_.empty()) importPeerVertices();
   for (const auto& rejected : out.rejected) {
     spdlog::debug("candidate {}:{} ~ {}:{} rejected: {}", config_.agent.name, rejected.self_room,
                   rejected.peer, rejected.peer_room, rejected.reason);
@@ -170,12 +172,85 @@ void Session::finish() {
   writeOutputs();
 }
 
+void Session::importPeerVertices() {
+  imported_planes_.clear();
+  for (const auto& [peer, found] : alignments_) {
+    const Isometry3& T_self_peer = found.alignment.T_self_peer;
+    for (const auto& [id, vertex] : peer_rooms_[peer]) {
+      slam::Room room;
+      room.id = static_cast<int>(id);
+      room.revision = static_cast<int>(vertex.revision());
+      room.source_agent = peer;
+      room.kind = vertex.kind() == 4 ? slam::RoomKind::kFourWall : slam::RoomKind::kTwoWall;
+      room.centre_map = T_self_peer * wire::fromMsg(vertex.T_map_room()).translation();  // eq. 4
+      room.length_m = vertex.width_m();
+      room.width_m = vertex.length_m();
+      // The same room mapped by both of us stays one room: ours (DESIGN §6 room association).
+      int local = -1;
+      double best = config_.slam.room_mapper.max_centre_distance_m;
+      for (const auto& own : sgraph_->rooms()) {
+        const double distance = (own.centre_map - room.centre_map).head<2>().norm();
+        if (distance < best) best = distance, local = own.id;
+      }
+      auto [it, added] = imported_rooms_.try_emplace({peer, id}, Imported{room, local, robot_time_s_});
+      it->second.room = room;
+      it->second.local_room = local;
+      if (added) {
+        spdlog::info("imported room {} of {} at ({:.2f}, {:.2f}){}", id, peer, room.centre_map.x(),
+                     room.centre_map.y(), local >= 0 ? fmt::format(" = our room {}", local) : "");
+      }
+    }
+    for (const auto& [id, vertex] : peer_planes_[peer]) {
+      slam::PlaneLandmark plane;
+      plane.id = static_cast<int>(id);
+      plane.revision = static_cast<int>(vertex.revision());
+      plane.source_agent = peer;
+      plane.kind = vertex.orientation() == 2 ? slam::PlaneKind::kHorizontal : slam::PlaneKind::kVertical;
+      const auto& n = vertex.n_map();
+      plane.plane_map = transformPlane(T_self_peer, Plane{Vector3(n[0], n[1], n[2]), vertex.d_map()});  // eq. 5
+      const Vector3 lo(vertex.extent_min_map()[0], vertex.extent_min_map()[1], vertex.extent_min_map()[2]);
+      const Vector3 hi(vertex.extent_max_map()[0], vertex.extent_max_map()[1], vertex.extent_max_map()[2]);
+      const Vector3 a = T_self_peer * lo, b = T_self_peer * hi;
+      plane.min_map = a.cwiseMin(b);
+      plane.max_map = a.cwiseMax(b);
+      if (plane.kind == slam::PlaneKind::kVertical) plane.segments_map = {slam::Segment{a, b}};
+      plane.observations = static_cast<int>(vertex.inliers());
+      imported_planes_.push_back(plane);
+    }
+  }
+}
+
+slam::MapSnapshot Session::mapWithImports() const {
+  slam::MapSnapshot map = sgraph_->snapshot();
+  for (const auto& [key, imported] : imported_rooms_) {
+    if (imported.local_room < 0) map.rooms.push_back(imported.room);
+  }
+  map.planes.insert(map.planes.end(), imported_planes_.begin(), imported_planes_.end());
+  return map;
+}
+
 void Session::writeOutputs() const {
   namespace fs = std::filesystem;
   const fs::path dir(config_.output.dir);
-  if (!slam::writeOutputs(dir.string(), sgraph_->snapshot(), sgraph_->odometry())) {
+  if (!slam::writeOutputs(dir.string(), mapWithImports(), sgraph_->odometry())) {
     spdlog::warn("could not write the map outputs into {}", dir.string());
   }
+  // When each room entered this agent's map (robot time): own rooms when first published,
+  // a peer's when imported; time_to_complete_map_s follows from it and the ground truth.
+  nlohmann::json timeline = nlohmann::json::array();
+  for (const auto& room : sgraph_->rooms()) {
+    const auto seen = room_first_seen_s_.find(room.id);
+    timeline.push_back({{"source_agent", config_.agent.name}, {"room", room.id},
+                        {"centre_map", {room.centre_map.x(), room.centre_map.y(), room.centre_map.z()}},
+                        {"time_s", seen != room_first_seen_s_.end() ? seen->second : robot_time_s_}});
+  }
+  for (const auto& [key, imported] : imported_rooms_) {
+    const auto& c = imported.room.centre_map;
+    timeline.push_back({{"source_agent", key.first}, {"room", key.second},
+                        {"centre_map", {c.x(), c.y(), c.z()}}, {"time_s", imported.imported_s},
+                        {"same_as_own_room", imported.local_room}});
+  }
+  std::ofstream(dir / "rooms_timeline.json") << timeline.dump(1) << '\n';
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [peer, found] : alignments_) {
     const auto& a = found.alignment;
@@ -197,8 +272,15 @@ void Session::writeOutputs() const {
 
 void Session::onRoomDescriptor(const msg::RoomDescriptor& s) { broker_.onPeerDescriptor(wire::fromMsg(s)); }
 void Session::onRoomGeometry(const msg::RoomGeometry& s) { broker_.onPeerGeometry(wire::fromMsg(s)); }
-void Session::onRoomVertex(const msg::RoomVertex&) {}    // imported once aligned (issue 6)
-void Session::onPlaneVertex(const msg::PlaneVertex&) {}  // imported once aligned (issue 6)
+// Peers' vertices are kept (latest revision per key) and imported once aligned.
+void Session::onRoomVertex(const msg::RoomVertex& s) {
+  auto& slot = peer_rooms_[s.agent().to_string()][s.room_id()];
+  if (s.revision() >= slot.revision()) slot = s;
+}
+void Session::onPlaneVertex(const msg::PlaneVertex& s) {
+  auto& slot = peer_planes_[s.agent().to_string()][s.plane_id()];
+  if (s.revision() >= slot.revision()) slot = s;
+}
 void Session::onAlignment(const msg::Alignment& s) {
   if (s.peer_agent() == config_.agent.name) peer_alignments_[s.self_agent().to_string()] = wire::fromMsg(s);
 }

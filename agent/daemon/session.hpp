@@ -57,6 +57,10 @@ class Session : public Inbox {
  private:
   void publishMap();
   void updateRoomDescriptors();
+  // Paper §III-D: a peer's vertices, once aligned, re-expressed in our map frame (eqs. 4-5)
+  // and associated with our rooms by centre distance. (Joint optimisation: issue 6.)
+  void importPeerVertices();
+  slam::MapSnapshot mapWithImports() const;
 
   const AgentConfig& config_;
   Transport& transport_;
@@ -76,6 +80,16 @@ class Session : public Inbox {
   };
   std::map<int, DescriptorState> descriptors_;
   std::map<std::string, FoundAlignment> alignments_;          // ours, by peer
+  std::map<std::string, std::map<std::uint64_t, msg::RoomVertex>> peer_rooms_;
+  std::map<std::string, std::map<std::uint64_t, msg::PlaneVertex>> peer_planes_;
+  struct Imported {
+    slam::Room room;       // in our map frame, source_agent = the peer
+    int local_room = -1;   // our room it was associated with, -1 = new to us
+    double imported_s = 0.0;
+  };
+  std::map<std::pair<std::string, std::uint64_t>, Imported> imported_rooms_;
+  std::vector<slam::PlaneLandmark> imported_planes_;
+  std::map<int, double> room_first_seen_s_;  // our rooms, robot time of first publication
   std::map<std::string, broker::Alignment> peer_alignments_;  // theirs of us, by peer
 };
 
