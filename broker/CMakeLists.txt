@@ -2,6 +2,7 @@
 # validation, consistency, T_self_peer). Depends on common/ only: no DDS, no agent.
 find_package(nanoflann REQUIRED)
 add_library(sgraphs_broker
+  room_checks.cpp
   room_geometry.cpp
   ring_key_index.cpp
   room_match.cpp

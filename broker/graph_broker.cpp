@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
+#include "broker/room_checks.hpp"
 #include "broker/room_geometry.hpp"
 #include "common/descriptor/scan_context_codec.hpp"
 #include "common/registration/voxel_grid.hpp"
@@ -12,35 +12,6 @@ namespace sgraphs::broker {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-
-double percentile(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
-}
-
-// Interior extent along the map axes from the room keyframe (2nd-98th percentiles, so stray
-// returns through doorways do not inflate it).
-Eigen::Vector2d extentOf(const PointCloud& points_room) {
-  std::vector<double> xs, ys;
-  for (const auto& p : points_room) {
-    xs.push_back(p.x());
-    ys.push_back(p.y());
-  }
-  if (xs.empty()) return Eigen::Vector2d::Zero();
-  return {percentile(xs, 0.98) - percentile(xs, 0.02), percentile(ys, 0.98) - percentile(ys, 0.02)};
-}
-
-bool isRigid(const Isometry3& T) {
-  if (!T.matrix().allFinite()) return false;
-  const Matrix3 R = T.linear();
-  return (R.transpose() * R - Matrix3::Identity()).norm() < 1e-3 && R.determinant() > 0.0;
-}
-
-bool sizesCompatible(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double tolerance_m) {
-  const double a_small = a.minCoeff(), a_large = a.maxCoeff();
-  const double b_small = b.minCoeff(), b_large = b.maxCoeff();
-  return std::abs(a_small - b_small) <= tolerance_m && std::abs(a_large - b_large) <= tolerance_m;
-}
 
 ConsistencyConfig consistencyOf(const BrokerConfig& c) {
   return {c.consistency_translation_m, c.consistency_rotation_deg * kDegToRad, c.distinct_factor,
@@ -127,16 +98,8 @@ bool GraphBroker::dropSample(const std::string& reason) {
 }
 
 bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
-  if (d.agent.empty()) return dropSample("descriptor_agent");
-  if (d.agent == config_.self_agent) return dropSample("descriptor_own_agent");
-  if (d.room_id < 0) return dropSample("descriptor_id");
-  if (d.kind != RoomKind::kTwoWall && d.kind != RoomKind::kFourWall) {
-    return dropSample("descriptor_kind");
-  }
-  if (!isRigid(d.T_map_room) || !std::isfinite(d.stamp_s)) return dropSample("descriptor_pose");
-  if (!d.size_m.allFinite() || (d.size_m.array() < 0.0).any() || d.size_m.maxCoeff() > 200.0) {
-    return dropSample("descriptor_room_size");
-  }
+  const std::string reason = checkPeerDescriptor(d, config_.self_agent);
+  if (!reason.empty()) return dropSample(reason);
   ScanContextDecode decoded = decodeScanContext(d.descriptor, limitsOf(config_));
   if (!decoded.ok) return dropSample(decoded.reason);
 
