@@ -122,19 +122,22 @@ std::set<broker::RoomId> candidatesOf(const SimRun& run, const GraphBroker& a,
   return ids;
 }
 
-TEST(SimulatedBroker, ConstructionSiteAlignsOnTheCentralRoom) {
-  const SimRun run = simulate("construction_site", 1);
+class ConstructionSite : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(ConstructionSite, AlignsOnTheCentralRoom) {
+  const SimRun run = simulate("construction_site", GetParam());
   ASSERT_FALSE(run.a.rooms.empty());
   ASSERT_FALSE(run.b.rooms.empty());
   GraphBroker a(configFor("a")), b(configFor("b"));
   const Outcome outcome = play(run, a, b);
-  printDistances("construction_site", run, a, b);
+  if (GetParam() == 1) printDistances("construction_site", run, a, b);
 
   ASSERT_TRUE(outcome.a_b.has_value()) << test::describeRejections(a);
   const double t_err = test::translationError(outcome.a_b->T_self_peer, run.T_a_b);
   const double r_err = test::rotationErrorDeg(outcome.a_b->T_self_peer, run.T_a_b);
-  std::printf("construction_site: T_a_b error %.3f m %.3f deg, score %.3f, rooms %zu\n", t_err,
-              r_err, outcome.a_b->score, outcome.a_b->rooms.size());
+  std::printf("construction_site seed %lu: T_a_b error %.3f m %.3f deg, score %.3f, rooms %zu\n",
+              static_cast<unsigned long>(GetParam()), t_err, r_err, outcome.a_b->score,
+              outcome.a_b->rooms.size());
   EXPECT_LT(t_err, 0.05);
   EXPECT_LT(r_err, 1.0);
   ASSERT_EQ(outcome.a_b->rooms.size(), 1u);
@@ -147,18 +150,20 @@ TEST(SimulatedBroker, ConstructionSiteAlignsOnTheCentralRoom) {
   EXPECT_LT(test::rotationErrorDeg(outcome.b_a->T_self_peer, run.T_a_b.inverse()), 1.0);
 
   // Geometry was asked for candidates only: b's rooms whose descriptor is within the
-  // threshold of one of a's rooms of the same kind and size. Here: the central room and the
-  // corridor (the two wings' corridors look alike), never a wing room.
+  // threshold of one of a's rooms of the same kind and size. Here the central room (the two
+  // wings' corridors, 0.143 apart, may join it), never one of b's wing rooms.
   const std::set<broker::RoomId> candidates = candidatesOf(run, a, b);
   for (const broker::RoomId id : outcome.requested_by_a) {
-    std::printf("a requested b's %s\n", nameOf(run.b, id).c_str());
-    EXPECT_EQ(candidates.count(id), 1u) << nameOf(run.b, id);
-    EXPECT_EQ(nameOf(run.b, id).rfind("left_", 0) == 0 && nameOf(run.b, id) != "left_corridor",
-              false);
+    const std::string name = nameOf(run.b, id);
+    std::printf("a requested b's %s\n", name.c_str());
+    EXPECT_EQ(candidates.count(id), 1u) << name;
+    EXPECT_TRUE(name == "central" || name == "left_corridor") << name;
   }
   EXPECT_LT(outcome.requested_by_a.size(), run.b.rooms.size());
   EXPECT_EQ(a.stats().geometry_requests_sent, outcome.requested_by_a.size());
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, ConstructionSite, ::testing::Values(1, 2, 3));
 
 // office_4, robots a and b: they share south_3 only; b's south_1 and a's north_2 are the same
 // size with the same number of boxes, close in descriptor space (see ScenarioDescriptors).
