@@ -54,7 +54,6 @@ bool GraphBroker::setOwnRoom(const OwnRoom& room) {
     for (auto it = peer.examined.begin(); it != peer.examined.end();) {
       it = it->first.self_room == room.room_id ? peer.examined.erase(it) : std::next(it);
     }
-    const auto before = peer.hypotheses.size();
     peer.hypotheses.erase(std::remove_if(peer.hypotheses.begin(), peer.hypotheses.end(),
                                          [&](const MatchHypothesis& h) {
                                            return h.rooms.self_room == room.room_id;
@@ -62,7 +61,6 @@ bool GraphBroker::setOwnRoom(const OwnRoom& room) {
                           peer.hypotheses.end());
     // Any new room may be a twin of a matched one: selection is redone.
     peer.hypotheses_changed = true;
-    (void)before;
     for (auto& [id, peer_room] : peer.rooms) peer_room.needs_search = true;
   }
   return true;
@@ -165,12 +163,13 @@ std::optional<RoomGeometry> GraphBroker::onGeometryRequest(const GeometryRequest
 
 // --- one round -------------------------------------------------------------------------------
 
+// Paper §III-B/C, one round: descriptors propose, geometry validates, consistency decides.
 BrokerOutput GraphBroker::step(double now_s) {
   BrokerOutput out;
-  findCandidates(out);
-  requestGeometry(now_s, out);
-  validateCandidates(out);
-  updateAlignments(now_s, out);
+  findCandidates(out);           // ring-key neighbours, then SC distance below threshold
+  requestGeometry(now_s, out);   // RoomGeometry only for those candidates
+  validateCandidates(out);       // VGICP from the SC yaw (and its half/quarter turns)
+  updateAlignments(now_s, out);  // agreeing matches, no comparable rival -> T_self_peer
   return out;
 }
 
