@@ -268,6 +268,14 @@ void Daemon::writeOutputs() const {
   const auto total = transport_->traffic().total();
   stats["bytes_sent"] = total.bytes_sent;
   stats["bytes_received"] = total.bytes_received;
+  if (session_) {
+    stats["robot_time_s"] = session_->robotTime();
+    stats["keyframes"] = session_->keyframes();
+    stats["rooms"] = session_->rooms();
+    stats["planes"] = session_->planes();
+    stats["alignments"] = session_->alignedPeers();
+    stats["input_ended"] = input_ended_s_ >= 0.0;
+  }
   stats["rejected"] = transport_->rejected().snapshot();
   stats["rejected_total"] = transport_->rejected().total();
   const fs::path dir(config_.output.dir);
