@@ -18,6 +18,9 @@ struct Variant {
   std::vector<std::string> sets;
 };
 
+// gtest names the variant in test output by this, not by its bytes.
+void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
+
 const Variant kDefault{"shm_multicast", 60, {}};
 const Variant kUnicast{"udp_initial_peers", 70,
                        {"dds.shared_memory=false", "dds.multicast=false",
