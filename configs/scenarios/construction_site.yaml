@@ -25,14 +25,14 @@ corridors:
 robots:
   - name: a
     start: {position: [4.7, 8.5], yaw_deg: -90}
-    rooms: [right_1, right_2, right_3, central]
+    rooms: [central, right_2, right_1, right_3]
     speed: 1.0            # m/s
     turn_rate_deg: 60     # deg/s, turns in place
     sensor_height: 0.6    # m
     lidar: vlp16
   - name: b
     start: {position: [-4.7, -8.5], yaw_deg: 90}
-    rooms: [left_3, left_2, left_1, central]
+    rooms: [central, left_2, left_3, left_1]
     speed: 1.0
     turn_rate_deg: 60
     sensor_height: 0.6

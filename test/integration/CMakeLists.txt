@@ -5,3 +5,20 @@ if(TARGET sgraphs-agent)
   target_include_directories(transport_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(transport_integration_tests sgraphs-agent)
 endif()
+
+# Whole scenarios through scripts/demo (no setup): issue 6's figures from report.json. The
+# four-agent office_4 run takes a few minutes on 2 cores: label slow (scripts/test --all).
+if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim)
+  add_executable(demo_integration_tests demo_test.cpp)
+  target_link_libraries(demo_integration_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(demo_integration_tests PRIVATE
+    SGRAPHS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SGRAPHS_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  sgraphs_warnings(demo_integration_tests)
+  add_dependencies(demo_integration_tests sgraphs-agent sgraphs-eval sgraphs-sim)
+  add_test(NAME Demo.TwoRobotsAlignAndCompleteTheMapFasterThanOne
+           COMMAND demo_integration_tests --gtest_filter=Demo.TwoRobots*)
+  add_test(NAME Demo.FourAgentsOnOffice4 COMMAND demo_integration_tests --gtest_filter=Demo.FourAgents*)
+  set_tests_properties(Demo.TwoRobotsAlignAndCompleteTheMapFasterThanOne PROPERTIES
+                       LABELS integration TIMEOUT 600)
+  set_tests_properties(Demo.FourAgentsOnOffice4 PROPERTIES LABELS "integration;slow" TIMEOUT 900)
+endif()

@@ -136,8 +136,10 @@ TEST(Scenario, ConstructionSiteIsThePapersExperiment) {
   ASSERT_EQ(gt.robots.size(), 2u);
   const GtRobot& a = *gt.findRobot("a");
   const GtRobot& b = *gt.findRobot("b");
-  EXPECT_EQ(a.rooms_visited, (std::vector<std::string>{"right_1", "right_2", "right_3", "central"}));
-  EXPECT_EQ(b.rooms_visited, (std::vector<std::string>{"left_3", "left_2", "left_1", "central"}));
+  // Each robot walks its wing and the shared central room; the central room comes first, so
+  // that the two maps can be aligned while the wings are still being mapped (paper Table I).
+  EXPECT_EQ(a.rooms_visited, (std::vector<std::string>{"central", "right_2", "right_1", "right_3"}));
+  EXPECT_EQ(b.rooms_visited, (std::vector<std::string>{"central", "left_2", "left_3", "left_1"}));
   for (const auto* r : {&a, &b}) {
     EXPECT_GT(r->duration_s, 100.0);
     EXPECT_LT(r->duration_s, 160.0);

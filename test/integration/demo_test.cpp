@@ -1,0 +1,88 @@
+// Issue 6 acceptance: whole scenarios with one agent process per robot over DDS (loopback, own
+// domain), accelerated replay on a shared clock, judged from the demo's report.json.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+namespace sgraphs::test {
+namespace {
+
+using Json = nlohmann::json;
+
+// Runs scripts/demo without setup against this build's binaries; returns report.json.
+Json runScenario(const std::string& scenario, int domain, const std::string& out) {
+  std::filesystem::remove_all(out);
+  const std::string command = std::string("SGRAPHS_BIN_DIR=") + SGRAPHS_BIN_DIR + " " +
+                              SGRAPHS_SOURCE_DIR + "/scripts/demo --no-setup --scenario " + scenario +
+                              " --rate 8 --domain " + std::to_string(domain) + " --out " + out +
+                              " > " + out + ".log 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(status, 0) << "see " << out << ".log";
+  std::ifstream in(out + "/report.json");
+  if (!in) return Json::object();
+  return Json::parse(in, nullptr, false);
+}
+
+void expectAlignmentsRight(const Json& report) {
+  for (const auto& [name, agent] : report["agents"].items()) {
+    for (const auto& [peer, error_m] : agent["alignment_error_m"].items()) {
+      EXPECT_LE(error_m.get<double>(), 0.05) << name << " -> " << peer;
+      EXPECT_LE(agent["alignment_error_deg"][peer].get<double>(), 1.0) << name << " -> " << peer;
+    }
+  }
+}
+
+TEST(Demo, TwoRobotsAlignAndCompleteTheMapFasterThanOne) {
+  const std::string base = std::filesystem::temp_directory_path() / "sgraphs-demo-test";
+  const Json two = runScenario("construction_site", 81, base + "-two");
+  ASSERT_TRUE(two.contains("agents"));
+  expectAlignmentsRight(two);
+  double two_complete = 0.0;
+  for (const auto& [name, agent] : two["agents"].items()) {
+    const std::string peer = name == "a" ? "b" : "a";
+    ASSERT_TRUE(agent["alignment_error_m"].contains(peer)) << name << " never aligned";
+    EXPECT_EQ(agent["rooms_in_map"], agent["rooms_gt"]) << name << ": every room, own or imported";
+    EXPECT_LE(agent["room_centre_error_m"].get<double>(), 0.15) << name;
+    ASSERT_FALSE(agent["time_to_complete_map_s"].is_null()) << name;
+    two_complete = std::max(two_complete, agent["time_to_complete_map_s"].get<double>());
+  }
+
+  const Json one = runScenario("construction_site_single", 82, base + "-single");
+  ASSERT_TRUE(one.contains("agents"));
+  const Json& single = one["agents"]["a"];
+  ASSERT_FALSE(single["time_to_complete_map_s"].is_null());
+  const double ratio = two_complete / single["time_to_complete_map_s"].get<double>();
+  // The paper's Table I: 123 s with two robots against 203 s with one (0.61).
+  EXPECT_LE(ratio, 0.65) << "two robots " << two_complete << " s, one robot "
+                         << single["time_to_complete_map_s"];
+}
+
+// Four agents; every pair aligned directly or through a third, never wrongly.
+TEST(Demo, FourAgentsOnOffice4) {
+  const std::string out = std::filesystem::temp_directory_path() / "sgraphs-demo-test-office4";
+  const Json report = runScenario("office_4", 83, out);
+  ASSERT_TRUE(report.contains("agents"));
+  expectAlignmentsRight(report);
+  std::map<std::string, std::set<std::string>> linked;
+  for (const auto& [name, agent] : report["agents"].items()) {
+    EXPECT_EQ(agent["rooms_in_map"], agent["rooms_gt"]) << name;
+    linked[name].insert(name);
+    for (const auto& [peer, e] : agent["alignment_error_m"].items()) linked[name].insert(peer);
+  }
+  // Transitive closure of the alignment graph.
+  for (int round = 0; round < 4; ++round) {
+    for (auto& [name, set] : linked) {
+      for (const auto& other : std::set<std::string>(set)) set.insert(linked[other].begin(), linked[other].end());
+    }
+  }
+  for (const auto& [name, set] : linked) EXPECT_EQ(set.size(), linked.size()) << name;
+}
+
+}  // namespace
+}  // namespace sgraphs::test
