@@ -25,22 +25,11 @@ broker::BrokerConfig brokerConfig(const AgentConfig& config) {
   return c;
 }
 
-// Extent of a plane as one box (vertical walls: the hull of their segments).
-std::pair<Vector3, Vector3> extentOf(const slam::PlaneLandmark& p) {
-  if (p.kind != slam::PlaneKind::kVertical || p.segments_map.empty()) return {p.min_map, p.max_map};
-  Vector3 lo = p.segments_map.front().a, hi = lo;
-  for (const auto& s : p.segments_map) {
-    lo = lo.cwiseMin(s.a).cwiseMin(s.b);
-    hi = hi.cwiseMax(s.a).cwiseMax(s.b);
-  }
-  return {lo, hi};
-}
-
 bool planeChanged(const slam::PlaneLandmark& now, const slam::PlaneLandmark& sent,
                   const PublishSection& tol) {
   const double angle = std::acos(std::clamp(now.plane_map.n.dot(sent.plane_map.n), -1.0, 1.0));
-  const auto [lo_now, hi_now] = extentOf(now);
-  const auto [lo_sent, hi_sent] = extentOf(sent);
+  const auto [lo_now, hi_now] = wire::extentOf(now);
+  const auto [lo_sent, hi_sent] = wire::extentOf(sent);
   const double extent = std::max((lo_now - lo_sent).cwiseAbs().maxCoeff(),
                                  (hi_now - hi_sent).cwiseAbs().maxCoeff());
   return angle > tol.angle_deg * M_PI / 180.0 || std::abs(now.plane_map.d - sent.plane_map.d) > tol.distance_m ||
@@ -177,14 +166,8 @@ void Session::importPeerVertices() {
   for (const auto& [peer, found] : alignments_) {
     const Isometry3& T_self_peer = found.alignment.T_self_peer;
     for (const auto& [id, vertex] : peer_rooms_[peer]) {
-      slam::Room room;
-      room.id = static_cast<int>(id);
-      room.revision = static_cast<int>(vertex.revision());
-      room.source_agent = peer;
-      room.kind = vertex.kind() == 4 ? slam::RoomKind::kFourWall : slam::RoomKind::kTwoWall;
-      room.centre_map = T_self_peer * wire::fromMsg(vertex.T_map_room()).translation();  // eq. 4
-      room.length_m = vertex.width_m();
-      room.width_m = vertex.length_m();
+      slam::Room room = wire::fromMsg(vertex);
+      room.centre_map = T_self_peer * room.centre_map;  // eq. 4 (room axes stay the map's)
       // The same room mapped by both of us stays one room: ours (DESIGN §6 room association).
       int local = -1;
       double best = config_.slam.room_mapper.max_centre_distance_m;
@@ -201,20 +184,12 @@ void Session::importPeerVertices() {
       }
     }
     for (const auto& [id, vertex] : peer_planes_[peer]) {
-      slam::PlaneLandmark plane;
-      plane.id = static_cast<int>(id);
-      plane.revision = static_cast<int>(vertex.revision());
-      plane.source_agent = peer;
-      plane.kind = vertex.orientation() == 2 ? slam::PlaneKind::kHorizontal : slam::PlaneKind::kVertical;
-      const auto& n = vertex.n_map();
-      plane.plane_map = transformPlane(T_self_peer, Plane{Vector3(n[0], n[1], n[2]), vertex.d_map()});  // eq. 5
-      const Vector3 lo(vertex.extent_min_map()[0], vertex.extent_min_map()[1], vertex.extent_min_map()[2]);
-      const Vector3 hi(vertex.extent_max_map()[0], vertex.extent_max_map()[1], vertex.extent_max_map()[2]);
-      const Vector3 a = T_self_peer * lo, b = T_self_peer * hi;
+      slam::PlaneLandmark plane = wire::fromMsg(vertex);
+      plane.plane_map = transformPlane(T_self_peer, plane.plane_map);  // eq. 5
+      const Vector3 a = T_self_peer * plane.min_map, b = T_self_peer * plane.max_map;
       plane.min_map = a.cwiseMin(b);
       plane.max_map = a.cwiseMax(b);
       if (plane.kind == slam::PlaneKind::kVertical) plane.segments_map = {slam::Segment{a, b}};
-      plane.observations = static_cast<int>(vertex.inliers());
       imported_planes_.push_back(plane);
     }
   }

@@ -1,7 +1,6 @@
 #include "agent/daemon/wire.hpp"
 
 #include <algorithm>
-#include <limits>
 
 namespace sgraphs::agent::wire {
 
@@ -169,20 +168,54 @@ msg::PlaneVertex toMsg(const slam::PlaneLandmark& plane, const std::string& agen
   std::uint8_t orientation = 2;
   if (plane.kind == slam::PlaneKind::kVertical) orientation = std::abs(n.x()) >= std::abs(n.y()) ? 0 : 1;
   s.orientation(orientation);
-  Vector3 lo = plane.min_map, hi = plane.max_map;
-  if (plane.kind == slam::PlaneKind::kVertical && !plane.segments_map.empty()) {
-    lo = Vector3::Constant(std::numeric_limits<double>::max());
-    hi = -lo;
-    for (const auto& seg : plane.segments_map) {
-      lo = lo.cwiseMin(seg.a).cwiseMin(seg.b);
-      hi = hi.cwiseMax(seg.a).cwiseMax(seg.b);
-    }
-  }
+  const auto [lo, hi] = extentOf(plane);
   s.extent_min_map({lo.x(), lo.y(), lo.z()});
   s.extent_max_map({hi.x(), hi.y(), hi.z()});
   s.inliers(static_cast<std::uint32_t>(std::max(plane.observations, 0)));
   s.covariance({1e-4, 0, 0, 0, 1e-4, 0, 0, 0, 4e-4});
   return s;
+}
+
+slam::Room fromMsg(const msg::RoomVertex& s) {
+  slam::Room room;
+  room.id = static_cast<int>(s.room_id());
+  room.revision = static_cast<int>(s.revision());
+  room.source_agent = s.agent().to_string();
+  room.kind = s.kind() == 4 ? slam::RoomKind::kFourWall : slam::RoomKind::kTwoWall;
+  room.centre_map = fromMsg(s.T_map_room()).translation();
+  room.width_m = s.width_m();
+  room.length_m = s.length_m();
+  for (std::size_t i = 0; i < s.plane_ids().size() && i < room.planes.size(); ++i) {
+    room.planes[i] = static_cast<int>(s.plane_ids()[i]);
+  }
+  return room;
+}
+
+slam::PlaneLandmark fromMsg(const msg::PlaneVertex& s) {
+  slam::PlaneLandmark plane;
+  plane.id = static_cast<int>(s.plane_id());
+  plane.revision = static_cast<int>(s.revision());
+  plane.source_agent = s.agent().to_string();
+  plane.kind = s.orientation() == 2 ? slam::PlaneKind::kHorizontal : slam::PlaneKind::kVertical;
+  plane.plane_map = Plane{Vector3(s.n_map()[0], s.n_map()[1], s.n_map()[2]), s.d_map()};
+  plane.min_map = Vector3(s.extent_min_map()[0], s.extent_min_map()[1], s.extent_min_map()[2]);
+  plane.max_map = Vector3(s.extent_max_map()[0], s.extent_max_map()[1], s.extent_max_map()[2]);
+  // A wall's box spans its segments' hull: its diagonal is the wall's trace on the floor plan.
+  if (plane.kind == slam::PlaneKind::kVertical) plane.segments_map = {slam::Segment{plane.min_map, plane.max_map}};
+  plane.observations = static_cast<int>(s.inliers());
+  return plane;
+}
+
+std::pair<Vector3, Vector3> extentOf(const slam::PlaneLandmark& plane) {
+  if (plane.kind != slam::PlaneKind::kVertical || plane.segments_map.empty()) {
+    return {plane.min_map, plane.max_map};
+  }
+  Vector3 lo = plane.segments_map.front().a, hi = lo;
+  for (const auto& seg : plane.segments_map) {
+    lo = lo.cwiseMin(seg.a).cwiseMin(seg.b);
+    hi = hi.cwiseMax(seg.a).cwiseMax(seg.b);
+  }
+  return {lo, hi};
 }
 
 }  // namespace sgraphs::agent::wire

@@ -25,8 +25,13 @@ broker::RoomGeometry fromMsg(const msg::RoomGeometry& s);
 msg::Alignment toMsg(const broker::Alignment& a);
 broker::Alignment fromMsg(const msg::Alignment& s);
 
-// Vertices of our own S-Graph (paper §III-D), in our map frame.
+// Vertices of an S-Graph (paper §III-D), in the sender's map frame.
 msg::RoomVertex toMsg(const slam::Room& room, const std::string& agent, double stamp_s);
 msg::PlaneVertex toMsg(const slam::PlaneLandmark& plane, const std::string& agent, double stamp_s);
+slam::Room fromMsg(const msg::RoomVertex& s);
+slam::PlaneLandmark fromMsg(const msg::PlaneVertex& s);
+
+// A plane's extent as one axis-aligned box (vertical walls: the hull of their segments).
+std::pair<Vector3, Vector3> extentOf(const slam::PlaneLandmark& plane);
 
 }  // namespace sgraphs::agent::wire
