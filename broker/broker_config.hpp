@@ -57,6 +57,14 @@ struct BrokerConfig {
   // Peer points within 20 cm of our geometry. Same room, both walked through: 0.97-0.99 in
   // the sim; a different room of the same size and furniture count: <= 0.69.
   double min_inlier_ratio = 0.85;
+  // Containment: the same room seen by two robots is, in at least one direction, covered by
+  // the other's keyframe (the robot that saw less saw a part of what the other saw), so
+  // max(forward, reverse) inlier ratio is high (sim: 0.97-1.00; office_4 demo, agents'
+  // S-Graph keyframes: forward 0.875 / 0.919 on one side, 0.995 / 0.998 on the other). Two
+  // look-alike rooms (office_4's half-turn images: same walls and doors, other furniture)
+  // leave each other's furniture unmatched both ways: 0.83-0.89 (sim and demo). Four-wall
+  // rooms only.
+  double min_containment_ratio = 0.95;
   double max_centre_offset_m = 1.5;       // |t| of T_selfroom_peerroom: centres estimated by
                                           // both agents cannot be farther apart (m)
   double max_tilt_deg = 5.0;              // roll/pitch of T_selfroom_peerroom (gravity, deg)

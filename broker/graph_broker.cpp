@@ -302,12 +302,26 @@ void GraphBroker::validatePair(const std::string& peer_name, Peer& peer, const R
   for (const double yaw : yaws) {
     RoomRegistration reg = registerRooms(own.target, room.source, yaw, config_);
     ++stats_.room_registrations;
-    const auto values = std::vector<std::pair<std::string, double>>{
+    auto values = std::vector<std::pair<std::string, double>>{
         {"descriptor_distance", candidate.match.distance},
         {"yaw_guess_deg", yaw / kDegToRad},
         {"fitness", reg.result.fitness},
         {"inlier_ratio", reg.result.inlier_ratio},
         {"translation_eigen_ratio", reg.translation_eigen_ratio}};
+    // Four-wall rooms only: two robots see different stretches of one long corridor, and
+    // corridor matches refine but never decide.
+    if (reg.passed && own.room.kind == RoomKind::kFourWall &&
+        reg.result.inlier_ratio < config_.min_containment_ratio) {
+      // Neither room keyframe is (nearly) contained in the other: two look-alike rooms.
+      const double reverse = reverseInlierRatio(room.source, own.room.points_room,
+                                                reg.result.T_target_source,
+                                                config_.registration);
+      if (reverse < config_.min_containment_ratio) {
+        reg.passed = false;
+        reg.reason = "containment";
+        values.push_back({"reverse_inlier_ratio", reverse});
+      }
+    }
     if (!reg.passed) {
       reject(out, {peer_name, pair.self_room, pair.peer_room, reg.reason, values});
       continue;

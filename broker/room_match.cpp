@@ -41,6 +41,17 @@ std::vector<double> yawHypotheses(double descriptor_yaw_rad, RoomKind kind,
   return yaws;
 }
 
+double reverseInlierRatio(const PreparedCloud& peer_room, const PointCloud& points_selfroom,
+                          const Isometry3& T_selfroom_peerroom,
+                          const RoomRegistrationConfig& config) {
+  const GaussianVoxelMap target = voxelMap(peer_room, config.fine.voxel_resolution_m);
+  const PreparedCloud source = prepareCloud(points_selfroom, config.fine);
+  const RegistrationResult r = alignVGICP(target, source.points, source.covariances,
+                                          T_selfroom_peerroom.inverse(), config.fine);
+  if (r.num_inliers == 0 || !r.T_target_source.matrix().allFinite()) return 0.0;
+  return r.inlier_ratio;
+}
+
 RoomRegistration registerRooms(const RoomTarget& target, const PreparedCloud& source,
                                double yaw_guess_rad, const BrokerConfig& config) {
   RoomRegistration out;

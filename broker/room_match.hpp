@@ -38,6 +38,12 @@ struct RoomRegistration {
   std::string reason;  // first threshold that failed (empty when passed)
 };
 
+// The reverse check of a match: our room's points (source) on the peer's (target), one fine
+// pass from T_selfroom_peerroom^-1. Returns its inlier ratio (0 if it failed).
+double reverseInlierRatio(const PreparedCloud& peer_room, const PointCloud& points_selfroom,
+                          const Isometry3& T_selfroom_peerroom,
+                          const RoomRegistrationConfig& config);
+
 RoomRegistration registerRooms(const RoomTarget& target, const PreparedCloud& source,
                                double yaw_guess_rad, const BrokerConfig& config);
 

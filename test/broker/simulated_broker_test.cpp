@@ -23,12 +23,14 @@ struct SimRun {
   Isometry3 T_a_b;  // ground truth: T_world_a^-1 T_world_b (start poses)
 };
 
-SimRun simulate(const std::string& scenario, std::uint64_t seed) {
+// Robots robot_a and robot_b of the scenario play the roles "a" and "b".
+SimRun simulate(const std::string& scenario, std::uint64_t seed, const std::string& robot_a = "a",
+                const std::string& robot_b = "b") {
   const sim::Simulation sim(sim::loadScenario(scenario), seed);
   const sim::GroundTruth gt = sim::groundTruthOf(sim);
-  SimRun run{test::simulateAgentRooms(sim, "a", seed), test::simulateAgentRooms(sim, "b", seed),
-             Isometry3::Identity()};
-  run.T_a_b = gt.findRobot("a")->T_world_odom.inverse() * gt.findRobot("b")->T_world_odom;
+  SimRun run{test::simulateAgentRooms(sim, robot_a, seed),
+             test::simulateAgentRooms(sim, robot_b, seed), Isometry3::Identity()};
+  run.T_a_b = gt.findRobot(robot_a)->T_world_odom.inverse() * gt.findRobot(robot_b)->T_world_odom;
   return run;
 }
 
@@ -184,6 +186,58 @@ TEST(SimulatedBroker, OfficeFloorAlignsOnTheSharedRoomOnly) {
     EXPECT_EQ(nameOf(run.a, pair.self_room), nameOf(run.b, pair.peer_room));
   }
 }
+
+// office_4 is nearly symmetric under a half turn about the corridor's centre: north_4 lands on
+// south_3 (both 5.8 m x 4 m), north_6 close to south_5, and robots starting at opposite ends
+// see the corridor the same way. Pairs that share a room only (a-c: north_3) or none but
+// look-alikes (c-d: north_6 is shared, south_5 looks like it) must never align wrongly.
+class OfficeLookAlikes : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(OfficeLookAlikes, AWrongAlignmentIsNeverAccepted) {
+  const auto [robot_a, robot_b] = GetParam();
+  const SimRun run = simulate("office_4", 1, robot_a, robot_b);
+  GraphBroker a(configFor("a")), b(configFor("b"));
+  const Outcome outcome = play(run, a, b);
+  std::printf("%s", test::describeHypotheses(a, "b").c_str());
+  // Look-alike pairs refused because neither room keyframe contains the other.
+  int containment = 0;
+  for (const auto& r : a.rejected()) {
+    if (r.reason != "containment") continue;
+    ++containment;
+    std::printf("  a refused %s <-> %s:", nameOf(run.a, r.self_room).c_str(),
+                nameOf(run.b, r.peer_room).c_str());
+    for (const auto& [key, value] : r.values) {
+      if (key == "inlier_ratio" || key == "reverse_inlier_ratio" || key == "yaw_guess_deg") {
+        std::printf(" %s %.3f", key.c_str(), value);
+      }
+    }
+    std::printf("\n");
+  }
+  std::printf("office_4 %s-%s: %s, %s\n", robot_a, robot_b,
+              outcome.a_b ? "aligned" : "none", outcome.b_a ? "aligned" : "none");
+  for (const auto* alignment : {&outcome.a_b, &outcome.b_a}) {
+    if (!*alignment) continue;
+    for (const auto& pair : (*alignment)->rooms) {
+      const bool ab = alignment == &outcome.a_b;
+      std::printf("  %s room %s <-> %s\n", ab ? "a-b" : "b-a",
+                  nameOf(ab ? run.a : run.b, pair.self_room).c_str(),
+                  nameOf(ab ? run.b : run.a, pair.peer_room).c_str());
+    }
+  }
+  EXPECT_EQ(outcome.wrong_accepted, 0) << test::describeRejections(a);
+  // south_3 and north_4 are half-turn images of each other: a and b (a-c, b-c) see one each,
+  // and the match between them passes every single-direction check.
+  if (std::string(robot_b) == "c") {
+    EXPECT_GE(containment, 1);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Pairs, OfficeLookAlikes,
+                         ::testing::Values(std::make_pair("a", "c"), std::make_pair("c", "d"),
+                                           std::make_pair("b", "c"), std::make_pair("b", "d")),
+                         [](const auto& info) {
+                           return std::string(info.param.first) + "_" + info.param.second;
+                         });
 
 class SymmetricCorridor : public ::testing::TestWithParam<std::uint64_t> {};
 
