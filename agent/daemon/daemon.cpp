@@ -275,6 +275,17 @@ void Daemon::writeOutputs() const {
     stats["planes"] = session_->planes();
     stats["alignments"] = session_->alignedPeers();
     stats["input_ended"] = input_ended_s_ >= 0.0;
+    // The broker's own checks of peer samples (descriptor shape, geometry bound, ...) and work.
+    const auto& broker = session_->broker();
+    stats["broker"] = {{"rejected", broker.counters()},
+                       {"descriptors_received", broker.stats().descriptors_received},
+                       {"candidates", broker.stats().candidates},
+                       {"geometry_requests_sent", broker.stats().geometry_requests_sent},
+                       {"geometry_received", broker.stats().geometry_received},
+                       {"geometry_served", broker.stats().geometry_served},
+                       {"room_registrations", broker.stats().room_registrations},
+                       {"alignments_published", broker.stats().alignments_published},
+                       {"rejected_candidates", broker.rejected().size()}};
   }
   stats["rejected"] = transport_->rejected().snapshot();
   stats["rejected_total"] = transport_->rejected().total();

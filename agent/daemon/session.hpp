@@ -44,6 +44,7 @@ class Session : public Inbox {
   std::size_t keyframes() const { return sgraph_->keyframes().size(); }
   std::size_t rooms() const { return sgraph_->rooms().size(); }
   std::size_t planes() const { return sgraph_->planes().size(); }
+  const broker::GraphBroker& broker() const { return broker_; }
   std::vector<std::string> alignedPeers() const {
     std::vector<std::string> peers;
     for (const auto& [peer, found] : alignments_) peers.push_back(peer);
