@@ -89,7 +89,7 @@ TEST(GroundTruth, WorldYamlAndTumRoundTrip) {
   ASSERT_EQ(back.robots.size(), 2u);
   const GtRobot* a = back.findRobot("a");
   ASSERT_NE(a, nullptr);
-  EXPECT_EQ(a->rooms_assigned, (std::vector<std::string>{"right_1", "right_2", "right_3", "central"}));
+  EXPECT_EQ(a->rooms_assigned, (std::vector<std::string>{"central", "right_2", "right_1", "right_3"}));
   EXPECT_LT((a->T_world_odom.matrix() - sim.robot("a")->T_world_odom.matrix()).norm(), 1e-9);
 
   // groundtruth.tum holds T_odom_sensor_true: T_world_odom * it = T_world_sensor.

@@ -76,18 +76,23 @@ TEST_F(LidarScan, Vlp16ScanPointsLieOnTheBuiltSurfacesWithinNoise) {
 TEST_F(LidarScan, MostPointsLieOnGroundTruthWallPlanesFloorOrCeiling) {
   const GroundTruth gt = groundTruthOf(*sim_);
   const RobotRun& run = *sim_->robot("b");
-  const Scan scan = sim_->scan(run, run.frames() / 4);
-  std::size_t on_planes = 0, on_walls = 0;
-  for (const auto& p_sensor : scan.points_sensor) {
-    const Vector3 p = run.T_world_sensor[run.frames() / 4] * p_sensor;
-    const double wall = distanceToGtWalls(gt, p);
-    const double horizontal = std::min(std::abs(p.z() - gt.floor_z), std::abs(p.z() - gt.ceiling_z));
-    if (wall < 0.1) ++on_walls;
-    if (std::min(wall, horizontal) < 0.1) ++on_planes;
+  // Scans along the whole walk (rooms with clutter and corridors without), not one place.
+  std::size_t total = 0, on_planes = 0, on_walls = 0;
+  for (int eighth = 1; eighth < 8; ++eighth) {
+    const std::size_t frame = run.frames() * eighth / 8;
+    const Scan scan = sim_->scan(run, frame);
+    total += scan.points_sensor.size();
+    for (const auto& p_sensor : scan.points_sensor) {
+      const Vector3 p = run.T_world_sensor[frame] * p_sensor;
+      const double wall = distanceToGtWalls(gt, p);
+      const double horizontal = std::min(std::abs(p.z() - gt.floor_z), std::abs(p.z() - gt.ceiling_z));
+      if (wall < 0.1) ++on_walls;
+      if (std::min(wall, horizontal) < 0.1) ++on_planes;
+    }
   }
   // The rest hit clutter, pillars, door reveals and lintels.
-  EXPECT_GT(on_planes, 0.85 * scan.points_sensor.size());
-  EXPECT_GT(on_walls, 0.3 * scan.points_sensor.size());
+  EXPECT_GT(on_planes, 0.85 * total);
+  EXPECT_GT(on_walls, 0.3 * total);
 }
 
 TEST_F(LidarScan, Hdl64HasSixtyFourRingsAndFourTimesThePoints) {
