@@ -1,5 +1,7 @@
 #include "sim/dataset_io.hpp"
 
+#include "sim/text_lines.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -62,22 +64,15 @@ bool writeFrameIndex(const std::vector<FrameEntry>& frames, const std::string& p
 }
 
 std::vector<FrameEntry> readFrameIndex(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
   std::vector<FrameEntry> frames;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream s(line);
+  forEachDataLine(path, [&](std::istringstream& s, const std::string& where) {
     FrameEntry e;
     int has = 0;
     if (!(s >> e.index >> e.stamp_s >> has))
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 'index stamp_s has_scan'");
+      throw std::runtime_error(where + ": expected 'index stamp_s has_scan'");
     e.has_scan = has != 0;
     frames.push_back(e);
-  }
+  });
   return frames;
 }
 

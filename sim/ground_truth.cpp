@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sim/simulation.hpp"
+#include "sim/text_lines.hpp"
 
 namespace sgraphs::sim {
 namespace {
@@ -241,21 +242,14 @@ bool writeTum(const std::vector<TumPose>& poses, const std::string& path, std::s
 }
 
 std::vector<TumPose> readTum(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
   std::vector<TumPose> poses;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream s(line);
+  forEachDataLine(path, [&](std::istringstream& s, const std::string& where) {
     double t;
     std::vector<double> v(7);
     if (!(s >> t >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >> v[6]))
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 't x y z qx qy qz qw'");
+      throw std::runtime_error(where + ": expected 't x y z qx qy qz qw'");
     poses.push_back({t, poseFrom(v)});
-  }
+  });
   return poses;
 }
 
