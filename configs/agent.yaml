@@ -42,6 +42,16 @@ publish:                 # our vertices go out again only when they changed (pap
   room_keyframe_voxel_m: 0.1 # voxel of the room keyframe (union of the room's keyframe clouds)
   broker_period_s: 0.5   # one Graph Broker matching round per this many wall seconds
 
+fusion:                  # peers' maps in ours: T_self_peer refined by associated rooms and walls
+  prior_sigma_m: 0.05    # the broker's (VGICP) estimate as prior: its largest translational sigma
+  prior_sigma_deg: 1.0   # ... and at least this rotational sigma
+  room_distance_m: 1.0   # a peer room is ours when the centres are closer than this (XY)
+  room_sigma_m: 0.05     # weight of a room-room factor (both maps' errors)
+  plane_sigma_m: 0.03    # weight of a wall-wall factor: offset ...
+  plane_sigma_deg: 1.0   # ... and normal
+  republish_m: 0.005     # our refined alignment goes out again when it moved more than this
+  republish_deg: 0.05    # ... or turned more than this
+
 slam:                    # the local S-Graph (agent/slam/slam_config.hpp has every knob)
   keyframe_distance_m: 1.0
   keyframe_angle_deg: 15.0

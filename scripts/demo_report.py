@@ -52,14 +52,15 @@ def load(path, default=None):
         return default
 
 
-def time_to_complete(timeline, gt_rooms, t_world_map, tolerance_m=1.0):
-    """Robot time at which every ground-truth room has a room of this map within tolerance."""
+def time_to_complete(timeline, gt_rooms, t_world_map):
+    """Robot time at which every ground-truth room holds the centre of a room of this map (the
+    rule sgraphs-eval counts rooms_in_map by: inside the room's footprint)."""
     times = []
     for gt in gt_rooms:
         best = None
         for entry in timeline:
             c = apply(t_world_map, entry["centre_map"])
-            if math.hypot(c[0] - gt["centre"][0], c[1] - gt["centre"][1]) < tolerance_m:
+            if all(abs(c[i] - gt["centre"][i]) <= 0.5 * gt["size"][i] for i in range(2)):
                 best = entry["time_s"] if best is None else min(best, entry["time_s"])
         if best is None:
             return None

@@ -86,6 +86,14 @@ std::map<std::string, Setter> keyTable(AgentConfig& c) {
       {"publish.descriptor_shift_m", bind(&c.publish.descriptor_shift_m)},
       {"publish.broker_period_s", bind(&c.publish.broker_period_s)},
       {"publish.room_keyframe_voxel_m", bind(&c.publish.room_keyframe_voxel_m)},
+      {"fusion.prior_sigma_m", bind(&c.fusion.refine.prior_sigma_m)},
+      {"fusion.prior_sigma_deg", bind(&c.fusion.refine.prior_sigma_deg)},
+      {"fusion.room_distance_m", bind(&c.fusion.refine.room_distance_m)},
+      {"fusion.room_sigma_m", bind(&c.fusion.refine.room_sigma_m)},
+      {"fusion.plane_sigma_m", bind(&c.fusion.refine.plane_sigma_m)},
+      {"fusion.plane_sigma_deg", bind(&c.fusion.refine.plane_sigma_deg)},
+      {"fusion.republish_m", bind(&c.fusion.republish_m)},
+      {"fusion.republish_deg", bind(&c.fusion.republish_deg)},
       {"slam.keyframe_distance_m", bind(&c.slam.keyframer.min_distance_m)},
       {"slam.keyframe_angle_deg", bind(&c.slam.keyframer.min_angle_deg)},
       {"slam.voxel_m", bind(&c.slam.planes.voxel_m)},
@@ -180,6 +188,14 @@ std::string check(const AgentConfig& c) {
   if (c.slam.keyframer.min_distance_m <= 0.0) return "slam.keyframe_distance_m: must be > 0";
   if (c.publish.room_keyframe_voxel_m <= 0.0) return "publish.room_keyframe_voxel_m: must be > 0";
   if (c.slam.planes.voxel_m <= 0.0) return "slam.voxel_m: must be > 0";
+  for (const auto& [key, value] : {std::pair{"fusion.prior_sigma_m", c.fusion.refine.prior_sigma_m},
+                                   std::pair{"fusion.prior_sigma_deg", c.fusion.refine.prior_sigma_deg},
+                                   std::pair{"fusion.room_distance_m", c.fusion.refine.room_distance_m},
+                                   std::pair{"fusion.room_sigma_m", c.fusion.refine.room_sigma_m},
+                                   std::pair{"fusion.plane_sigma_m", c.fusion.refine.plane_sigma_m},
+                                   std::pair{"fusion.plane_sigma_deg", c.fusion.refine.plane_sigma_deg}}) {
+    if (!(value > 0.0)) return std::string(key) + ": must be > 0";
+  }
   if (c.broker.descriptor_threshold <= 0.0 || c.broker.descriptor_threshold >= 1.0) {
     return "broker.descriptor_threshold: must be in (0, 1)";
   }

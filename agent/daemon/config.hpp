@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/slam/peer_alignment.hpp"
 #include "agent/slam/slam_config.hpp"
 #include "broker/broker_config.hpp"
 #include "common/dds/dds_config.hpp"
@@ -44,6 +45,13 @@ struct PublishSection {
   double broker_period_s = 0.5;    // a broker matching round every this many wall seconds
 };
 
+// Peers' maps in ours (issue 6): the refinement of T_self_peer and when it goes out again.
+struct FusionSection {
+  slam::PeerAlignmentConfig refine;  // prior scale, association gates, factor weights
+  double republish_m = 0.005;        // our refined alignment is published again when it moved
+  double republish_deg = 0.05;       // ... more than this
+};
+
 struct OutputSection {
   std::string dir = "out/agent";  // created if missing
 };
@@ -70,6 +78,7 @@ struct AgentConfig {
   LogSection log;
   SyntheticSection synthetic;
   PublishSection publish;
+  FusionSection fusion;
   slam::SlamConfig slam;
   broker::BrokerConfig broker;
 };

@@ -42,6 +42,20 @@ bool roomChanged(const slam::Room& now, const slam::Room& sent, const PublishSec
          std::abs(now.length_m - sent.length_m) > tol.extent_m;
 }
 
+nlohmann::json poseJson(const Isometry3& T) {
+  const Eigen::Quaterniond q(T.linear());
+  const Vector3 t = T.translation();
+  return {{"x", t.x()}, {"y", t.y()}, {"z", t.z()}, {"qx", q.x()}, {"qy", q.y()}, {"qz", q.z()}, {"qw", q.w()}};
+}
+
+std::vector<slam::PlaneLandmark> ownPlanes(const std::vector<slam::PlaneLandmark>& planes, const std::string& self) {
+  std::vector<slam::PlaneLandmark> own;
+  for (const auto& plane : planes) {
+    if (plane.active() && (plane.source_agent.empty() || plane.source_agent == self)) own.push_back(plane);
+  }
+  return own;
+}
+
 }  // namespace
 
 Session::Session(const AgentConfig& config, Transport& transport)
@@ -141,13 +155,13 @@ void Session::brokerRound(double now_s) {
   for (const auto& alignment : out.alignments) {
     auto [it, first] = alignments_.try_emplace(alignment.peer, FoundAlignment{alignment, now_s});
     it->second.alignment = alignment;
-    transport_.publish(wire::toMsg(alignment));
     const Vector3 t = alignment.T_self_peer.translation();
-    spdlog::info("alignment with {} {} (revision {}, {} room matches): t = ({:.2f}, {:.2f}, {:.2f}) m, "
+    spdlog::info("broker: alignment with {} {} (revision {}, {} room matches): t = ({:.2f}, {:.2f}, {:.2f}) m, "
                  "yaw {:.1f} deg", alignment.peer, first ? "found" : "refined", alignment.revision,
                  alignment.rooms.size(), t.x(), t.y(), t.z(), yawOf(alignment.T_self_peer) * 180.0 / M_PI);
   }
-  if (!out.alignments.empty() || !alignments_.empty()) importPeerVertices();
+  updateAlignments(now_s);
+  if (!links_.empty()) importPeerVertices();
   for (const auto& rejected : out.rejected) {
     spdlog::debug("candidate {}:{} ~ {}:{} rejected: {}", config_.agent.name, rejected.self_room,
                   rejected.peer, rejected.peer_room, rejected.reason);
@@ -158,39 +172,156 @@ void Session::finish() {
   sgraph_->finish();
   updateRoomDescriptors();
   publishMap();
+  updateAlignments(robot_time_s_);
+  if (!links_.empty()) importPeerVertices();
   writeOutputs();
+}
+
+std::vector<slam::Room> Session::ownRooms() const {
+  std::vector<slam::Room> rooms;
+  for (const auto& room : sgraph_->rooms()) {
+    if (room.source_agent.empty() || room.source_agent == config_.agent.name) rooms.push_back(room);
+  }
+  return rooms;
+}
+
+slam::PeerMapLayer Session::peerLayer(const std::string& peer) const {
+  slam::PeerMapLayer layer;
+  if (const auto rooms = peer_rooms_.find(peer); rooms != peer_rooms_.end()) {
+    for (const auto& [id, vertex] : rooms->second) layer.rooms.push_back(wire::fromMsg(vertex));
+  }
+  if (const auto planes = peer_planes_.find(peer); planes != peer_planes_.end()) {
+    for (const auto& [id, vertex] : planes->second) layer.planes.push_back(wire::fromMsg(vertex));
+  }
+  return layer;
+}
+
+void Session::updateAlignments(double now_s) {
+  const std::string& self = config_.agent.name;
+  const auto& fusion = config_.fusion.refine;
+  const auto rooms = ownRooms();
+  const auto planes = ownPlanes(sgraph_->planes(), self);
+  // Priors: the broker's VGICP estimate where it found one, else what the graph gives (a
+  // peer's estimate of us, or a chain through others).
+  std::map<std::string, std::pair<PoseEstimate, bool>> priors;  // peer -> (prior, from broker)
+  for (const auto& [peer, found] : alignments_) {
+    priors[peer] = {PoseEstimate{found.alignment.T_self_peer,
+                                 slam::scaledPriorCovariance(found.alignment.covariance, fusion)}, true};
+  }
+  for (const auto& [peer, chain] : graph_.reachable(self)) priors.try_emplace(peer, chain.T_self_target, false);
+
+  for (const auto& [peer, prior] : priors) {
+    const auto& [estimate, from_broker] = prior;
+    const auto refined = slam::refineAlignment(estimate.T, estimate.covariance, rooms, planes, peerLayer(peer), fusion);
+    // A chain becomes our own estimate only once our maps overlap enough to check it.
+    const bool checked = refined.refined && !refined.associations.rooms.empty() && refined.associations.planes.size() >= 3;
+    if (from_broker || checked) publishOwnEstimate(peer, refined, now_s);
+  }
+
+  for (const auto& [peer, chain] : graph_.reachable(self)) {
+    auto [it, added] = links_.try_emplace(peer, PeerLink{chain, now_s, now_s, {}});
+    const Isometry3 before = it->second.chain.T_self_target.T;
+    it->second.chain = chain;
+    const Isometry3 delta = before.inverse() * chain.T_self_target.T;
+    if (delta.translation().norm() > config_.fusion.republish_m ||
+        rotationAngle(delta.linear()) > config_.fusion.republish_deg * M_PI / 180.0) {
+      it->second.updated_s = now_s;
+    }
+    if (added) {
+      std::string via;
+      for (std::size_t i = 1; i + 1 < chain.agents.size(); ++i) via += (via.empty() ? "" : ", ") + chain.agents[i];
+      const Vector3 t = chain.T_self_target.T.translation();
+      spdlog::info("linked with {} ({}): t = ({:.2f}, {:.2f}, {:.2f}) m, yaw {:.1f} deg", peer,
+                   chain.direct() ? "direct" : "through " + via, t.x(), t.y(), t.z(),
+                   yawOf(chain.T_self_target.T) * 180.0 / M_PI);
+    }
+  }
+}
+
+void Session::publishOwnEstimate(const std::string& peer, const slam::RefinedAlignment& refined, double now_s) {
+  const std::string& self = config_.agent.name;
+  auto [it, first] = own_estimates_.try_emplace(peer);
+  OwnEstimate& own = it->second;
+  if (!first) {
+    const Isometry3 delta = own.alignment.T_self_peer.inverse() * refined.T_self_peer;
+    if (delta.translation().norm() <= config_.fusion.republish_m &&
+        rotationAngle(delta.linear()) <= config_.fusion.republish_deg * M_PI / 180.0)
+      return;
+  }
+  broker::Alignment& a = own.alignment;
+  a.self = self;
+  a.peer = peer;
+  a.T_self_peer = refined.T_self_peer;
+  a.covariance = refined.covariance;
+  a.stamp_s = now_s;
+  a.revision += 1;
+  const auto broker = alignments_.find(peer);
+  a.score = broker != alignments_.end() ? broker->second.alignment.score : 0.0;
+  a.rooms.clear();
+  for (const auto& [local, theirs] : refined.associations.rooms) a.rooms.push_back({local, theirs});
+  if (a.rooms.empty() && broker != alignments_.end()) a.rooms = broker->second.alignment.rooms;
+  own.room_associations = refined.associations.rooms.size();
+  own.plane_associations = refined.associations.planes.size();
+  transport_.publish(wire::toMsg(a));
+  graph_.set(self, peer, PoseEstimate{a.T_self_peer, a.covariance});
+  const Vector3 t = a.T_self_peer.translation();
+  spdlog::info("alignment with {} published (revision {}, {} rooms and {} walls associated): "
+               "t = ({:.3f}, {:.3f}, {:.3f}) m, yaw {:.2f} deg", peer, a.revision, own.room_associations,
+               own.plane_associations, t.x(), t.y(), t.z(), yawOf(a.T_self_peer) * 180.0 / M_PI);
 }
 
 void Session::importPeerVertices() {
   imported_planes_.clear();
-  for (const auto& [peer, found] : alignments_) {
-    const Isometry3& T_self_peer = found.alignment.T_self_peer;
-    for (const auto& [id, vertex] : peer_rooms_[peer]) {
-      slam::Room room = wire::fromMsg(vertex);
+  const auto rooms = ownRooms();
+  const auto planes = ownPlanes(sgraph_->planes(), config_.agent.name);
+  const double gate = config_.fusion.refine.room_distance_m;
+  for (auto& [peer, link] : links_) {
+    const Isometry3& T_self_peer = link.chain.T_self_target.T;
+    const slam::PeerMapLayer layer = peerLayer(peer);
+    link.associations = slam::associatePeer(T_self_peer, rooms, planes, layer, config_.fusion.refine);
+    std::map<int, int> room_of, plane_of;
+    for (const auto& [local, theirs] : link.associations.rooms) room_of[theirs] = local;
+    for (const auto& [local, theirs] : link.associations.planes) plane_of[theirs] = local;
+    for (slam::Room room : layer.rooms) {
       room.centre_map = T_self_peer * room.centre_map;  // eq. 4 (room axes stay the map's)
-      // The same room mapped by both of us stays one room: ours (DESIGN §6 room association).
-      int local = -1;
-      double best = config_.slam.room_mapper.max_centre_distance_m;
-      for (const auto& own : sgraph_->rooms()) {
-        const double distance = (own.centre_map - room.centre_map).head<2>().norm();
-        if (distance < best) best = distance, local = own.id;
+      room.axis_map = T_self_peer.linear() * room.axis_map;
+      const std::pair<std::string, std::uint64_t> key{peer, static_cast<std::uint64_t>(room.id)};
+      const auto own = room_of.find(room.id);
+      const int local = own != room_of.end() ? own->second : -1;
+      // A room new to us that another peer's map also holds stays one room: the first import.
+      std::pair<std::string, std::uint64_t> same_as;
+      if (local < 0) {
+        for (const auto& [other_key, other] : imported_rooms_) {
+          if (other_key.first == peer || other.local_room >= 0 || !other.same_as.first.empty()) continue;
+          if (other.room.kind == room.kind && (other.room.centre_map - room.centre_map).head<2>().norm() < gate) {
+            same_as = other_key;
+            break;
+          }
+        }
       }
-      auto [it, added] = imported_rooms_.try_emplace({peer, id}, Imported{room, local, robot_time_s_});
+      auto [it, added] = imported_rooms_.try_emplace(key, Imported{room, local, same_as, robot_time_s_});
+      if (!added && !it->second.same_as.first.empty() && same_as.first.empty() && local < 0) {
+        same_as = it->second.same_as;  // keep the earlier decision while the first import stands
+      }
       it->second.room = room;
       it->second.local_room = local;
+      it->second.same_as = same_as;
       if (added) {
-        spdlog::info("imported room {} of {} at ({:.2f}, {:.2f}){}", id, peer, room.centre_map.x(),
-                     room.centre_map.y(), local >= 0 ? fmt::format(" = our room {}", local) : "");
+        spdlog::info("imported room {} of {} at ({:.2f}, {:.2f}){}", room.id, peer, room.centre_map.x(),
+                     room.centre_map.y(),
+                     local >= 0 ? fmt::format(" = our room {}", local)
+                                : same_as.first.empty() ? "" : fmt::format(" = room {} of {}", same_as.second, same_as.first));
       }
     }
-    for (const auto& [id, vertex] : peer_planes_[peer]) {
-      slam::PlaneLandmark plane = wire::fromMsg(vertex);
-      plane.plane_map = transformPlane(T_self_peer, plane.plane_map);  // eq. 5
+    for (const auto& plane : layer.planes) {
+      if (plane_of.count(plane.id)) continue;  // the same wall is already ours
+      slam::PlaneLandmark p = plane;
+      p.plane_map = transformPlane(T_self_peer, plane.plane_map);  // eq. 5
       const Vector3 a = T_self_peer * plane.min_map, b = T_self_peer * plane.max_map;
-      plane.min_map = a.cwiseMin(b);
-      plane.max_map = a.cwiseMax(b);
-      if (plane.kind == slam::PlaneKind::kVertical) plane.segments_map = {slam::Segment{a, b}};
-      imported_planes_.push_back(plane);
+      p.min_map = a.cwiseMin(b);
+      p.max_map = a.cwiseMax(b);
+      if (p.kind == slam::PlaneKind::kVertical) p.segments_map = {slam::Segment{a, b}};
+      imported_planes_.push_back(p);
     }
   }
 }
@@ -198,7 +329,7 @@ void Session::importPeerVertices() {
 slam::MapSnapshot Session::mapWithImports() const {
   slam::MapSnapshot map = sgraph_->snapshot();
   for (const auto& [key, imported] : imported_rooms_) {
-    if (imported.local_room < 0) map.rooms.push_back(imported.room);
+    if (imported.local_room < 0 && imported.same_as.first.empty()) map.rooms.push_back(imported.room);
   }
   map.planes.insert(map.planes.end(), imported_planes_.begin(), imported_planes_.end());
   return map;
@@ -227,20 +358,34 @@ void Session::writeOutputs() const {
   }
   std::ofstream(dir / "rooms_timeline.json") << timeline.dump(1) << '\n';
   nlohmann::json out = nlohmann::json::object();
-  for (const auto& [peer, found] : alignments_) {
-    const auto& a = found.alignment;
-    const Eigen::Quaterniond q(a.T_self_peer.linear());
-    const Vector3 t = a.T_self_peer.translation();
+  for (const auto& [peer, link] : links_) {
+    const Isometry3& T = link.chain.T_self_target.T;
     nlohmann::json rooms = nlohmann::json::array();
-    for (const auto& pair : a.rooms) rooms.push_back({{"self_room", pair.self_room}, {"peer_room", pair.peer_room}});
-    out[peer] = {{"T_self_peer", {{"x", t.x()}, {"y", t.y()}, {"z", t.z()},
-                                  {"qx", q.x()}, {"qy", q.y()}, {"qz", q.z()}, {"qw", q.w()}}},
-                 {"yaw_deg", yawOf(a.T_self_peer) * 180.0 / M_PI},
-                 {"score", a.score},
-                 {"revision", a.revision},
-                 {"rooms", rooms},
-                 {"time_found_s", found.first_found_s},
-                 {"time_refined_s", a.stamp_s}};
+    for (const auto& [local, theirs] : link.associations.rooms) rooms.push_back({{"self_room", local}, {"peer_room", theirs}});
+    nlohmann::json entry = {{"T_self_peer", poseJson(T)},
+                            {"yaw_deg", yawOf(T) * 180.0 / M_PI},
+                            {"via", link.chain.agents},
+                            {"direct", link.chain.direct()},
+                            {"rooms", rooms},
+                            {"walls_associated", link.associations.planes.size()},
+                            {"time_found_s", link.first_linked_s},
+                            {"time_refined_s", link.updated_s}};
+    if (const auto broker = alignments_.find(peer); broker != alignments_.end()) {
+      const auto& a = broker->second.alignment;
+      entry["broker"] = {{"T_self_peer", poseJson(a.T_self_peer)}, {"score", a.score},
+                         {"revision", a.revision}, {"time_found_s", broker->second.first_found_s}};
+      entry["score"] = a.score;
+    }
+    if (const auto own = own_estimates_.find(peer); own != own_estimates_.end()) {
+      entry["own_estimate"] = {{"T_self_peer", poseJson(own->second.alignment.T_self_peer)},
+                               {"revision", own->second.alignment.revision},
+                               {"rooms_associated", own->second.room_associations},
+                               {"walls_associated", own->second.plane_associations}};
+    }
+    if (const auto theirs = graph_.estimate(peer, config_.agent.name)) {
+      entry["peer_estimate"] = {{"T_peer_self", poseJson(theirs->T)}};
+    }
+    out[peer] = entry;
   }
   std::ofstream(dir / "alignments.json") << out.dump(1) << '\n';
 }
@@ -256,8 +401,20 @@ void Session::onPlaneVertex(const msg::PlaneVertex& s) {
   auto& slot = peer_planes_[s.agent().to_string()][s.plane_id()];
   if (s.revision() >= slot.revision()) slot = s;
 }
+// Every agent's estimates, ours excluded (we know them): the alignment graph's edges.
 void Session::onAlignment(const msg::Alignment& s) {
-  if (s.peer_agent() == config_.agent.name) peer_alignments_[s.self_agent().to_string()] = wire::fromMsg(s);
+  const broker::Alignment a = wire::fromMsg(s);
+  if (a.self == config_.agent.name) return;
+  const Matrix6 covariance = 0.5 * (a.covariance + a.covariance.transpose());
+  if (Eigen::LLT<Matrix6>(covariance).info() != Eigen::Success) {
+    ++bad_alignments_;
+    if (bad_alignments_ == 1 || bad_alignments_ % 100 == 0) {
+      spdlog::warn("alignment {} -> {} dropped: covariance not positive definite ({} so far)", a.self, a.peer,
+                   bad_alignments_);
+    }
+    return;
+  }
+  graph_.set(a.self, a.peer, PoseEstimate{a.T_self_peer, covariance});
 }
 
 void Session::onGeometryRequest(const msg::GeometryRequest& s) {

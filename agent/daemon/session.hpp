@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "agent/daemon/alignment_graph.hpp"
 #include "agent/daemon/config.hpp"
 #include "agent/daemon/inbox.hpp"
 #include "agent/daemon/transport.hpp"
@@ -21,6 +22,21 @@ namespace sgraphs::agent {
 struct FoundAlignment {
   broker::Alignment alignment;
   double first_found_s = 0.0;  // robot time of the first accepted revision
+};
+
+// How we reach a peer's map: directly (our estimate and/or theirs, fused) or through others.
+struct PeerLink {
+  AlignmentChain chain;                   // self ... peer, with T_self_peer
+  double first_linked_s = 0.0;            // robot time it first became reachable
+  double updated_s = 0.0;
+  slam::PeerAssociations associations;    // its vertices that are ours too, under the chain
+};
+
+// What we publish of a peer: our own refined estimate of T_self_peer.
+struct OwnEstimate {
+  broker::Alignment alignment;            // as sent (revision counts our refinements)
+  std::size_t room_associations = 0;
+  std::size_t plane_associations = 0;
 };
 
 class Session : public Inbox {
@@ -45,9 +61,10 @@ class Session : public Inbox {
   std::size_t rooms() const { return sgraph_->rooms().size(); }
   std::size_t planes() const { return sgraph_->planes().size(); }
   const broker::GraphBroker& broker() const { return broker_; }
+  // Peers whose maps we hold in our frame (directly aligned or through a chain).
   std::vector<std::string> alignedPeers() const {
     std::vector<std::string> peers;
-    for (const auto& [peer, found] : alignments_) peers.push_back(peer);
+    for (const auto& [peer, link] : links_) peers.push_back(peer);
     return peers;
   }
 
@@ -63,8 +80,15 @@ class Session : public Inbox {
  private:
   void publishMap();
   void updateRoomDescriptors();
-  // Paper §III-D: a peer's vertices, once aligned, re-expressed in our map frame (eqs. 4-5)
-  // and associated with our rooms by centre distance. (Joint optimisation: issue 6.)
+  // Our estimate of each peer we can reach: T_self_peer refined by the associations it leads
+  // to (prior: the broker's VGICP estimate, else the chain), published when it moved; then
+  // the links to every reachable peer from the alignment graph.
+  void updateAlignments(double now_s);
+  void publishOwnEstimate(const std::string& peer, const slam::RefinedAlignment& refined, double now_s);
+  slam::PeerMapLayer peerLayer(const std::string& peer) const;
+  std::vector<slam::Room> ownRooms() const;
+  // Paper §III-D: a linked peer's vertices re-expressed in our map frame (eqs. 4-5), the ones
+  // associated with ours dropped, the rest added (once, when several peers hold the same room).
   void importPeerVertices();
   slam::MapSnapshot mapWithImports() const;
 
@@ -85,18 +109,22 @@ class Session : public Inbox {
     Vector3 centre_map = Vector3::Zero();
   };
   std::map<int, DescriptorState> descriptors_;
-  std::map<std::string, FoundAlignment> alignments_;          // ours, by peer
+  std::map<std::string, FoundAlignment> alignments_;          // the broker's, by peer
+  AlignmentGraph graph_;                                      // everyone's published estimates
+  std::map<std::string, OwnEstimate> own_estimates_;          // what we published, by peer
+  std::map<std::string, PeerLink> links_;                     // peers we hold in our frame
+  std::uint64_t bad_alignments_ = 0;                          // peers' alignments dropped
   std::map<std::string, std::map<std::uint64_t, msg::RoomVertex>> peer_rooms_;
   std::map<std::string, std::map<std::uint64_t, msg::PlaneVertex>> peer_planes_;
   struct Imported {
     slam::Room room;       // in our map frame, source_agent = the peer
     int local_room = -1;   // our room it was associated with, -1 = new to us
+    std::pair<std::string, std::uint64_t> same_as;  // an earlier import of the same room
     double imported_s = 0.0;
   };
   std::map<std::pair<std::string, std::uint64_t>, Imported> imported_rooms_;
   std::vector<slam::PlaneLandmark> imported_planes_;
   std::map<int, double> room_first_seen_s_;  // our rooms, robot time of first publication
-  std::map<std::string, broker::Alignment> peer_alignments_;  // theirs of us, by peer
 };
 
 }  // namespace sgraphs::agent

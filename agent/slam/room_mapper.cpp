@@ -15,6 +15,19 @@ int sharedPlanes(const Room& a, const Room& b) {
 
 }  // namespace
 
+bool RoomMapper::conflicts(const Room& kept, const std::vector<Room>& rooms) const {
+  for (const Room& room : rooms) {
+    Eigen::Vector2d offset = (room.centre_map - kept.centre_map).head<2>();
+    if (room.kind == RoomKind::kTwoWall || kept.kind == RoomKind::kTwoWall) {
+      const Room& corridor = room.kind == RoomKind::kTwoWall ? room : kept;
+      const Eigen::Vector2d axis = corridor.axis_map.head<2>().normalized();
+      offset -= offset.dot(axis) * axis;
+    }
+    if (offset.norm() < config_.max_centre_distance_m || sharedPlanes(room, kept) >= 2) return true;
+  }
+  return false;
+}
+
 void RoomMapper::update(std::vector<Room> detections) {
   std::vector<char> claimed(known_.size(), 0);
   active_.clear();
@@ -44,6 +57,7 @@ void RoomMapper::update(std::vector<Room> detections) {
       room.id = static_cast<int>(known_.size());
       room.revision = 0;
       known_.push_back(room);
+      updates_.push_back(1);
       claimed.push_back(1);
     } else {
       const Room& old = known_[best];
@@ -54,9 +68,15 @@ void RoomMapper::update(std::vector<Room> detections) {
                            old.keyframes != room.keyframes;
       room.revision = old.revision + (changed ? 1 : 0);
       known_[best] = room;
+      ++updates_[best];
       claimed[best] = 1;
     }
     active_.push_back(room);
+  }
+  // Confirmed rooms missed by this update stay, unless a detected room took their place.
+  for (size_t i = 0; i < known_.size(); ++i) {
+    if (claimed[i] || updates_[i] < config_.min_updates_to_keep || conflicts(known_[i], active_)) continue;
+    active_.push_back(known_[i]);
   }
   std::sort(active_.begin(), active_.end(),
             [](const Room& a, const Room& b) { return a.id < b.id; });

@@ -1,7 +1,9 @@
 // RoomMapper: gives the rooms detected in the current map stable ids (DESIGN §6): a detection
 // is the same room as a known one if it is on the same floor, its centre is within
-// max_centre_distance_m and they share planes; otherwise it is a new room. Rooms that are no
-// longer detected are kept (inactive) so that a room seen again gets its old id back.
+// max_centre_distance_m and they share planes; otherwise it is a new room. A room confirmed by
+// min_updates_to_keep updates stays in the map when a later update misses it (as S-Graphs keeps
+// its room vertices), unless a detected room takes its place; an unconfirmed one that is no
+// longer detected is kept aside (inactive) so that a room seen again gets its old id back.
 #pragma once
 
 #include <vector>
@@ -24,7 +26,10 @@ class RoomMapper {
 
  private:
   RoomMapperConfig config_;
+  bool conflicts(const Room& kept, const std::vector<Room>& rooms) const;
+
   std::vector<Room> known_;   // every room ever seen, latest state, index = id
+  std::vector<int> updates_;  // per known room: the updates that detected it
   std::vector<Room> active_;
 };
 

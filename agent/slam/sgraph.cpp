@@ -103,8 +103,14 @@ void SGraph::detectAndMapRooms() {
   positions.reserve(keyframes_.size());
   for (const Keyframe& k : keyframes_) positions.push_back(k.T_map_keyframe.translation());
   room_mapper_.update(detectRooms(planes_, positions, floor_.height_m, config_.rooms));
-  for (Room& room : room_mapper_.mutableRooms())
+  for (Room& room : room_mapper_.mutableRooms()) {
     if (room.source_agent.empty()) room.source_agent = agent_;
+    // A room kept from earlier updates may name planes folded into others since.
+    for (int& p : room.planes) {
+      for (int hops = 0; p >= 0 && p < static_cast<int>(planes_.size()) && !planes_[p].active() && hops < 8; ++hops)
+        p = planes_[p].merged_into;
+    }
+  }
 }
 
 void SGraph::scheduleOptimisation() {

@@ -56,6 +56,7 @@ struct RoomDetectorConfig {
 struct RoomMapperConfig {
   double max_centre_distance_m = 1.0;   // association: same floor, centre closer than this
   int min_shared_planes = 2;            // ... and at least this many planes in common
+  int min_updates_to_keep = 3;          // a room detected this often stays when later missed
 };
 
 struct BackendConfig {

@@ -1,0 +1,59 @@
+// Every agent's published alignments, as one graph (issue 6, beyond the paper): agents are
+// nodes, an edge holds what either side estimated of the transform between them.
+//
+// Mutual consistency: the two estimates of a pair (a's T_a_b and b's T_b_a) are fused by one
+// deterministic rule, always computed in the frame of the agent whose name sorts first, so
+// two agents holding the same two samples use exactly inverse transforms (T_a_b * T_b_a = I).
+// Transitivity: an agent not aligned with c directly reaches it through the chain of fused
+// edges with the fewest hops (ties: the smaller rotational uncertainty), e.g. T_a_c =
+// T_a_b * T_b_c. Edge weights are direction-free, so a and c pick the same chain.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/geometry.hpp"
+
+namespace sgraphs::agent {
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+struct PoseEstimate {
+  Isometry3 T = Isometry3::Identity();       // T_from_to
+  Matrix6 covariance = Matrix6::Identity();  // right perturbation (rho, phi)
+};
+
+// The same uncertainty seen from the other end: T^-1 with its right-perturbation covariance.
+PoseEstimate inverted(const PoseEstimate& e);
+// a * b with first-order propagation (both right perturbations).
+PoseEstimate composed(const PoseEstimate& a, const PoseEstimate& b);
+// Information-weighted mean of two estimates of one transform, in the tangent space at `a`.
+PoseEstimate fused(const PoseEstimate& a, const PoseEstimate& b);
+
+struct AlignmentChain {
+  std::vector<std::string> agents;  // self ... target
+  PoseEstimate T_self_target;
+  bool direct() const { return agents.size() == 2; }
+};
+
+class AlignmentGraph {
+ public:
+  // `from`'s estimate of T_from_to; replaces its previous one.
+  void set(const std::string& from, const std::string& to, const PoseEstimate& estimate);
+  void erase(const std::string& from, const std::string& to);
+  std::optional<PoseEstimate> estimate(const std::string& from, const std::string& to) const;
+
+  // The fused edge T_a_b (either or both sides' estimates), if any.
+  std::optional<PoseEstimate> edge(const std::string& a, const std::string& b) const;
+  // Every agent reachable from `self`, with its chain (self excluded).
+  std::map<std::string, AlignmentChain> reachable(const std::string& self) const;
+
+ private:
+  std::map<std::pair<std::string, std::string>, PoseEstimate> estimates_;
+};
+
+}  // namespace sgraphs::agent
