@@ -89,6 +89,7 @@ def main():
             found.append(a["time_found_s"])
         entry["alignment_error_m"] = errors_m
         entry["alignment_error_deg"] = errors_deg
+        entry["alignment_via"] = {peer: a.get("via", [name, peer]) for peer, a in alignments.items()}
         entry["time_to_align_s"] = min(found) if found else None
         entry["time_to_complete_map_s"] = time_to_complete(
             load(run / name / "rooms_timeline.json", []), world["rooms"], t_world[name])
@@ -96,9 +97,26 @@ def main():
         entry["bytes_received"] = stats.get("bytes_received", 0)
         entry["rejected_samples"] = stats.get("rejected_total", 0)
         report["agents"][name] = entry
+    add_consistency(run, report)
     (run / "report.json").write_text(json.dumps(report, indent=1) + "\n")
     print_table(report)
     draw_merged(run, robots, report)
+
+
+def add_consistency(run, report):
+    """Mutual consistency of each pair: T_a_b (a's) * T_b_a (b's), ideally the identity."""
+    for name, entry in report["agents"].items():
+        mine = load(run / name / "alignments.json", {})
+        cons_m, cons_deg = {}, {}
+        for peer, a in mine.items():
+            theirs = load(run / peer / "alignments.json", {}).get(name)
+            if theirs is None:
+                continue
+            t_ab = quat_to_matrix(*(a["T_self_peer"][k] for k in ("x", "y", "z", "qx", "qy", "qz", "qw")))
+            t_ba = quat_to_matrix(*(theirs["T_self_peer"][k] for k in ("x", "y", "z", "qx", "qy", "qz", "qw")))
+            cons_m[peer], cons_deg[peer] = error(inv(t_ab), t_ba)
+        entry["alignment_consistency_m"] = cons_m
+        entry["alignment_consistency_deg"] = cons_deg
 
 
 def fmt(v, spec):

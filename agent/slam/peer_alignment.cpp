@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "agent/slam/plane_mapper.hpp"
 
@@ -229,7 +230,15 @@ RefinedAlignment refineAlignment(const Isometry3& prior_T_self_peer, const Matri
                          l->kind == RoomKind::kTwoWall, config.room_sigma_m));
       problem.AddResidualBlock(cost, new ceres::HuberLoss(config.huber), xi);
     }
+    // Walls enter through the rooms both maps hold: the alignment stays local to the shared
+    // rooms, where the two maps agree best (further walls carry each map's own drift).
+    std::set<int> room_walls_local, room_walls_peer;
+    for (const auto& [local_id, peer_id] : associations.rooms) {
+      for (const int w : findRoom(local_rooms, local_id)->planes) room_walls_local.insert(w);
+      for (const int w : findRoom(peer.rooms, peer_id)->planes) room_walls_peer.insert(w);
+    }
     for (const auto& [local_id, peer_id] : associations.planes) {
+      if (config.room_walls_only && (!room_walls_local.count(local_id) || !room_walls_peer.count(peer_id))) continue;
       const PlaneLandmark* l = findPlane(local_planes, local_id);
       const PlaneLandmark* p = findPlane(peer.planes, peer_id);
       // Floor and ceiling are unbounded planes whose offsets both maps fit loosely; the height

@@ -39,6 +39,10 @@ struct PeerAlignmentConfig {
   // Gravity-aligned odometry (DESIGN §4): roll and pitch between the maps stay the prior's,
   // so wall normals' small tilts do not turn the maps; x, y, z and yaw are refined.
   bool gravity_aligned = true;
+  // Only the walls of associated rooms are factors (all associated walls still count as ours
+  // when importing). Walls far from the shared rooms carry each map's own drift: on office_4
+  // using every wall turned the alignments by 0.05-0.1 deg more than the room registration.
+  bool room_walls_only = true;
 };
 
 // A peer's vertices in the peer's own map frame.

@@ -6,8 +6,8 @@ if(TARGET sgraphs-agent)
   add_dependencies(transport_integration_tests sgraphs-agent)
 endif()
 
-# Whole scenarios through scripts/demo (no setup): issue 6's figures from report.json. The
-# four-agent office_4 run takes a few minutes on 2 cores: label slow (scripts/test --all).
+# Whole scenarios through scripts/demo (no setup, replay 8x): issue 6's figures from
+# report.json. Each run takes well under a minute of wall time on 2 cores.
 if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim)
   add_executable(demo_integration_tests demo_test.cpp)
   target_link_libraries(demo_integration_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -20,5 +20,5 @@ if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim)
   add_test(NAME Demo.FourAgentsOnOffice4 COMMAND demo_integration_tests --gtest_filter=Demo.FourAgents*)
   set_tests_properties(Demo.TwoRobotsAlignAndCompleteTheMapFasterThanOne PROPERTIES
                        LABELS integration TIMEOUT 600)
-  set_tests_properties(Demo.FourAgentsOnOffice4 PROPERTIES LABELS "integration;slow" TIMEOUT 900)
+  set_tests_properties(Demo.FourAgentsOnOffice4 PROPERTIES LABELS integration TIMEOUT 600)
 endif()

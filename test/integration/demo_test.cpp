@@ -29,11 +29,18 @@ Json runScenario(const std::string& scenario, int domain, const std::string& out
   return Json::parse(in, nullptr, false);
 }
 
+// Direct alignments within 5 cm and 1 deg of ground truth. A chain (a-b, b-c give a-c) adds up
+// the errors of its links: within 10 cm and 1 deg, still far from any wrong match (metres, or
+// a quarter turn). Both ends of a pair hold inverse transforms (T_a_b * T_b_a = I).
 void expectAlignmentsRight(const Json& report) {
   for (const auto& [name, agent] : report["agents"].items()) {
     for (const auto& [peer, error_m] : agent["alignment_error_m"].items()) {
-      EXPECT_LE(error_m.get<double>(), 0.05) << name << " -> " << peer;
+      const bool direct = agent["alignment_via"][peer].size() == 2;
+      EXPECT_LE(error_m.get<double>(), direct ? 0.05 : 0.10) << name << " -> " << peer;
       EXPECT_LE(agent["alignment_error_deg"][peer].get<double>(), 1.0) << name << " -> " << peer;
+      ASSERT_TRUE(agent["alignment_consistency_m"].contains(peer)) << peer << " does not hold " << name;
+      EXPECT_LE(agent["alignment_consistency_m"][peer].get<double>(), 0.01) << name << " <-> " << peer;
+      EXPECT_LE(agent["alignment_consistency_deg"][peer].get<double>(), 0.05) << name << " <-> " << peer;
     }
   }
 }
