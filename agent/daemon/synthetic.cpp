@@ -19,10 +19,10 @@ msg::Transform roomPose(std::uint64_t room_id) {
   return T;
 }
 
-}  // namespace
-
-msg::RoomDescriptor descriptor(const std::string& agent, std::uint64_t room_id) {
-  msg::RoomDescriptor s;
+// The fields RoomDescriptor and RoomVertex share: one made-up 4 x 5 m room per id.
+template <class RoomSample>
+RoomSample roomSample(const std::string& agent, std::uint64_t room_id) {
+  RoomSample s;
   s.agent(agent);
   s.room_id(room_id);
   s.revision(1);
@@ -30,6 +30,13 @@ msg::RoomDescriptor descriptor(const std::string& agent, std::uint64_t room_id) 
   s.kind(4);
   s.width_m(4.0f);
   s.length_m(5.0f);
+  return s;
+}
+
+}  // namespace
+
+msg::RoomDescriptor descriptor(const std::string& agent, std::uint64_t room_id) {
+  auto s = roomSample<msg::RoomDescriptor>(agent, room_id);
   s.rings(20);
   s.sectors(60);
   s.max_radius_m(6.0f);
@@ -43,14 +50,7 @@ msg::RoomDescriptor descriptor(const std::string& agent, std::uint64_t room_id) 
 }
 
 msg::RoomVertex room(const std::string& agent, std::uint64_t room_id) {
-  msg::RoomVertex s;
-  s.agent(agent);
-  s.room_id(room_id);
-  s.revision(1);
-  s.T_map_room(roomPose(room_id));
-  s.kind(4);
-  s.width_m(4.0f);
-  s.length_m(5.0f);
+  auto s = roomSample<msg::RoomVertex>(agent, room_id);
   s.plane_ids({4 * room_id, 4 * room_id + 1, 4 * room_id + 2, 4 * room_id + 3});
   s.covariance_xy({0.01, 0.0, 0.0, 0.01});
   return s;
