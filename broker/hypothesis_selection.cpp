@@ -96,15 +96,6 @@ Selection selectConsistentSet(const std::vector<MatchHypothesis>& hypotheses,
   return selection;
 }
 
-Matrix6 adjointSE3(const Isometry3& T) {
-  Matrix6 ad = Matrix6::Zero();
-  const Matrix3 R = T.linear();
-  ad.topLeftCorner<3, 3>() = R;
-  ad.topRightCorner<3, 3>() = skew(T.translation()) * R;
-  ad.bottomRightCorner<3, 3>() = R;
-  return ad;
-}
-
 Matrix6 informationOfAlignment(const Matrix6& H_room, const Isometry3& T_peermap_peerroom) {
   const Matrix6 ad_inv = adjointSE3(T_peermap_peerroom.inverse());
   return ad_inv.transpose() * H_room * ad_inv;

@@ -64,9 +64,6 @@ struct FusedEstimate {
 FusedEstimate fuseHypotheses(const std::vector<MatchHypothesis>& hypotheses,
                              const std::vector<std::size_t>& members);
 
-// Adjoint of T in (rho, phi) order: T expSE3(xi) T^-1 = expSE3(Ad_T xi).
-Matrix6 adjointSE3(const Isometry3& T);
-
 // Information of T_self_peer (right perturbation) from VGICP's Hessian H of X =
 // T_selfroom_peerroom: T_self_peer exp(xi) = A X exp(delta) B^-1 with xi = Ad_B delta,
 // B = T_peermap_peerroom, so Lambda = Ad_B^-T H Ad_B^-1.

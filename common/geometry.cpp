@@ -75,6 +75,15 @@ Vector6 logSE3(const Isometry3& T) {
   return xi;
 }
 
+Matrix6 adjointSE3(const Isometry3& T) {
+  Matrix6 ad = Matrix6::Zero();
+  const Matrix3 R = T.linear();
+  ad.topLeftCorner<3, 3>() = R;
+  ad.topRightCorner<3, 3>() = skew(T.translation()) * R;
+  ad.bottomRightCorner<3, 3>() = R;
+  return ad;
+}
+
 Isometry3 makePose(double x, double y, double z, double yaw) {
   Isometry3 T = Isometry3::Identity();
   T.linear() = Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();

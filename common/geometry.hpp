@@ -13,6 +13,7 @@ using Isometry3 = Eigen::Isometry3d;
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 struct Plane {
   Vector3 n = Vector3::UnitX();  // unit normal
@@ -37,6 +38,8 @@ Matrix3 expSO3(const Vector3& phi);
 Vector3 logSO3(const Matrix3& R);
 Isometry3 expSE3(const Vector6& xi);
 Vector6 logSE3(const Isometry3& T);
+// Adjoint of T in (rho, phi) order: T expSE3(xi) T^-1 = expSE3(Ad_T xi).
+Matrix6 adjointSE3(const Isometry3& T);
 
 // Planar helpers for gravity-aligned frames.
 Isometry3 makePose(double x, double y, double z, double yaw);

@@ -7,32 +7,25 @@ namespace sgraphs::agent {
 
 namespace {
 
-// Adjoint of T for the (rho, phi) tangent: T exp(xi) = exp(Ad_T xi) T.
-Matrix6 adjoint(const Isometry3& T) {
-  Matrix6 ad = Matrix6::Zero();
-  const Matrix3 R = T.linear();
-  ad.topLeftCorner<3, 3>() = R;
-  ad.topRightCorner<3, 3>() = skew(T.translation()) * R;
-  ad.bottomRightCorner<3, 3>() = R;
-  return ad;
-}
-
 Matrix6 symmetric(const Matrix6& m) { return 0.5 * (m + m.transpose()); }
 
-// Direction-free edge weight: one per hop, plus the (Ad-invariant) rotational variance.
-double weight(const PoseEstimate& e) { return 1.0 + std::min(0.5, e.covariance.bottomRightCorner<3, 3>().trace()); }
+// Direction-free edge weight: fewest hops first (one hop outweighs any variance), then the
+// (Ad-invariant) rotational variance.
+double weight(const PoseEstimate& e) {
+  return 1000.0 + std::min(1.0, e.covariance.bottomRightCorner<3, 3>().trace());
+}
 
 }  // namespace
 
 PoseEstimate inverted(const PoseEstimate& e) {
   // (T exp(xi))^-1 = T^-1 exp(-Ad_T xi).
-  const Matrix6 ad = adjoint(e.T);
+  const Matrix6 ad = adjointSE3(e.T);
   return {e.T.inverse(), symmetric(ad * e.covariance * ad.transpose())};
 }
 
 PoseEstimate composed(const PoseEstimate& a, const PoseEstimate& b) {
   // A exp(xa) B exp(xb) = A B exp(Ad_{B^-1} xa) exp(xb).
-  const Matrix6 ad = adjoint(b.T.inverse());
+  const Matrix6 ad = adjointSE3(b.T.inverse());
   return {a.T * b.T, symmetric(ad * a.covariance * ad.transpose() + b.covariance)};
 }
 

@@ -20,8 +20,6 @@
 
 namespace sgraphs::agent {
 
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
-
 struct PoseEstimate {
   Isometry3 T = Isometry3::Identity();       // T_from_to
   Matrix6 covariance = Matrix6::Identity();  // right perturbation (rho, phi)

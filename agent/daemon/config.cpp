@@ -83,6 +83,7 @@ std::map<std::string, Setter> keyTable(AgentConfig& c) {
       {"publish.distance_m", bind(&c.publish.distance_m)},
       {"publish.extent_m", bind(&c.publish.extent_m)},
       {"publish.descriptor_keyframes", bind(&c.publish.descriptor_keyframes)},
+      {"publish.descriptor_growth", bind(&c.publish.descriptor_growth)},
       {"publish.descriptor_shift_m", bind(&c.publish.descriptor_shift_m)},
       {"publish.broker_period_s", bind(&c.publish.broker_period_s)},
       {"publish.room_keyframe_voxel_m", bind(&c.publish.room_keyframe_voxel_m)},
@@ -185,6 +186,7 @@ std::string check(const AgentConfig& c) {
   if (c.output.dir.empty()) return "output.dir: must not be empty";
   if (c.publish.broker_period_s <= 0.0) return "publish.broker_period_s: must be > 0";
   if (c.publish.descriptor_keyframes < 1) return "publish.descriptor_keyframes: must be >= 1";
+  if (c.publish.descriptor_growth < 0.0) return "publish.descriptor_growth: must be >= 0";
   if (c.slam.keyframer.min_distance_m <= 0.0) return "slam.keyframe_distance_m: must be > 0";
   if (c.publish.room_keyframe_voxel_m <= 0.0) return "publish.room_keyframe_voxel_m: must be > 0";
   if (c.slam.planes.voxel_m <= 0.0) return "slam.voxel_m: must be > 0";

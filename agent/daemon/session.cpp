@@ -95,9 +95,9 @@ void Session::updateRoomDescriptors() {
   for (const auto& room : sgraph_->rooms()) {
     if (room.source_agent != "" && room.source_agent != config_.agent.name) continue;
     auto& state = descriptors_[room.id];
-    // Rebuilt as the room grows: after N more keyframes and at least a quarter more.
-    const std::size_t needed = std::max<std::size_t>(state.keyframes + config_.publish.descriptor_keyframes,
-                                                     state.keyframes + state.keyframes / 4);
+    // Rebuilt as the room grows: after N more keyframes and at least descriptor_growth more.
+    const auto growth = static_cast<std::size_t>(config_.publish.descriptor_growth * static_cast<double>(state.keyframes));
+    const std::size_t needed = state.keyframes + std::max<std::size_t>(config_.publish.descriptor_keyframes, growth);
     const bool grown = room.keyframes.size() >= needed;
     const bool moved = (room.centre_map - state.centre_map).norm() > config_.publish.descriptor_shift_m;
     if (state.revision > 0 && !grown && !moved) continue;

@@ -136,6 +136,18 @@ const PlaneLandmark* findPlane(const std::vector<PlaneLandmark>& planes, int id)
   return nullptr;
 }
 
+// Whether a peer four-wall room's first wall pair (through R) faces our room's second pair.
+// Without the walls' normals, the map axes decide.
+bool pairsSwapped(const Matrix3& R, const Room& local, const std::vector<PlaneLandmark>& local_planes,
+                  const Room& peer, const std::vector<PlaneLandmark>& peer_planes) {
+  const PlaneLandmark* local_first = findPlane(local_planes, local.planes[0]);
+  const PlaneLandmark* peer_first = findPlane(peer_planes, peer.planes[0]);
+  if (local_first && peer_first) {
+    return std::abs(local_first->plane_map.n.dot(R * peer_first->plane_map.n)) < std::cos(M_PI / 4.0);
+  }
+  return std::abs(R(1, 0)) > std::abs(R(0, 0));
+}
+
 }  // namespace
 
 Matrix6 scaledPriorCovariance(const Matrix6& covariance, const PeerAlignmentConfig& config) {
@@ -143,6 +155,7 @@ Matrix6 scaledPriorCovariance(const Matrix6& covariance, const PeerAlignmentConf
   const double largest = c.diagonal().head<3>().maxCoeff();
   if (!std::isfinite(largest) || largest <= 0.0 || !c.allFinite()) {
     c = Matrix6::Identity() * config.prior_sigma_m * config.prior_sigma_m;
+    c.bottomRightCorner<3, 3>() = Matrix3::Identity() * std::pow(config.prior_sigma_deg * kDeg, 2);
   } else {
     c *= config.prior_sigma_m * config.prior_sigma_m / largest;
   }
@@ -163,10 +176,11 @@ PeerAssociations associatePeer(const Isometry3& T_self_peer, const std::vector<R
       const double distance = (l.centre_map - centre).head<2>().norm();
       if (distance >= config.room_distance_m) continue;
       if (l.kind == RoomKind::kFourWall) {
-        // Widths in the map axes: a quarter turn between the maps swaps them.
-        const Vector3 size_peer = (T_self_peer.linear() * Vector3(p.length_m, p.width_m, 0.0)).cwiseAbs();
-        if (std::abs(size_peer.x() - l.length_m) > config.room_size_m ||
-            std::abs(size_peer.y() - l.width_m) > config.room_size_m)
+        // Each map orders a room's wall pairs by its own x axis: the pairs swap when the
+        // peer's first pair faces our second one.
+        const bool swapped = pairsSwapped(T_self_peer.linear(), l, local_planes, p, peer.planes);
+        const double length = swapped ? p.width_m : p.length_m, width = swapped ? p.length_m : p.width_m;
+        if (std::abs(length - l.length_m) > config.room_size_m || std::abs(width - l.width_m) > config.room_size_m)
           continue;
       } else if (std::abs(l.axis_map.dot(T_self_peer.linear() * p.axis_map)) < std::cos(config.plane_angle_deg * kDeg)) {
         continue;
@@ -212,7 +226,8 @@ RefinedAlignment refineAlignment(const Isometry3& prior_T_self_peer, const Matri
   for (int round = 0; round < std::max(1, config.rounds); ++round) {
     const PeerAssociations associations = associatePeer(T, local_rooms, local_planes, peer, config);
     out.associations = associations;
-    if (associations.rooms.empty() && associations.planes.empty()) break;
+    // The walls enter through shared rooms: without one there is nothing to refine with.
+    if (associations.rooms.empty() && (config.room_walls_only || associations.planes.empty())) break;
 
     // xi is the right perturbation of the PRIOR; the prior factor pulls it to zero.
     double xi[6] = {0, 0, 0, 0, 0, 0};

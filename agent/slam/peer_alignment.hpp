@@ -16,8 +16,6 @@
 
 namespace sgraphs::slam {
 
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
-
 struct PeerAlignmentConfig {
   // Scale of the prior: the broker's covariance keeps its shape (the directions the room's
   // geometry pins down) and is scaled so that its largest translational standard deviation

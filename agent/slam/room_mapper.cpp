@@ -19,9 +19,12 @@ bool RoomMapper::conflicts(const Room& kept, const std::vector<Room>& rooms) con
   for (const Room& room : rooms) {
     Eigen::Vector2d offset = (room.centre_map - kept.centre_map).head<2>();
     if (room.kind == RoomKind::kTwoWall || kept.kind == RoomKind::kTwoWall) {
+      // Along a corridor only its own length is the same place: a room beyond its end is not.
       const Room& corridor = room.kind == RoomKind::kTwoWall ? room : kept;
       const Eigen::Vector2d axis = corridor.axis_map.head<2>().normalized();
-      offset -= offset.dot(axis) * axis;
+      const double along = offset.dot(axis);
+      const double half_length = 0.5 * std::max(corridor.length_m, corridor.width_m);
+      offset -= std::clamp(along, -half_length, half_length) * axis;
     }
     if (offset.norm() < config_.max_centre_distance_m || sharedPlanes(room, kept) >= 2) return true;
   }
@@ -58,6 +61,7 @@ void RoomMapper::update(std::vector<Room> detections) {
       room.revision = 0;
       known_.push_back(room);
       updates_.push_back(1);
+      last_seen_.push_back(0);
       claimed.push_back(1);
     } else {
       const Room& old = known_[best];
@@ -73,10 +77,19 @@ void RoomMapper::update(std::vector<Room> detections) {
     }
     active_.push_back(room);
   }
-  // Confirmed rooms missed by this update stay, unless a detected room took their place.
+  // Confirmed rooms missed by this update stay, unless a detected room took their place; the
+  // most recently seen first, so that a room's replacement wins over the room it replaced.
+  ++update_count_;
   for (size_t i = 0; i < known_.size(); ++i) {
-    if (claimed[i] || updates_[i] < config_.min_updates_to_keep || conflicts(known_[i], active_)) continue;
-    active_.push_back(known_[i]);
+    if (claimed[i]) last_seen_[i] = update_count_;
+  }
+  std::vector<size_t> missed;
+  for (size_t i = 0; i < known_.size(); ++i) {
+    if (!claimed[i] && updates_[i] >= config_.min_updates_to_keep) missed.push_back(i);
+  }
+  std::stable_sort(missed.begin(), missed.end(), [&](size_t a, size_t b) { return last_seen_[a] > last_seen_[b]; });
+  for (const size_t i : missed) {
+    if (!conflicts(known_[i], active_)) active_.push_back(known_[i]);
   }
   std::sort(active_.begin(), active_.end(),
             [](const Room& a, const Room& b) { return a.id < b.id; });

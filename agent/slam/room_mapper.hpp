@@ -30,6 +30,8 @@ class RoomMapper {
 
   std::vector<Room> known_;   // every room ever seen, latest state, index = id
   std::vector<int> updates_;  // per known room: the updates that detected it
+  std::vector<long> last_seen_;  // per known room: the last update that detected it
+  long update_count_ = 0;
   std::vector<Room> active_;
 };
 

@@ -283,11 +283,8 @@ TEST(AlignmentGraph, PrefersFewerHopsOverSmallerUncertainty) {
   EXPECT_EQ(graph.reachable("delta").at("alpha").agents, (std::vector<std::string>{"delta", "echo", "alpha"}));
 }
 
-// DISABLED: production bug. The header promises the fewest hops, ties broken by rotational
-// uncertainty, but the Dijkstra weight is 1 + min(0.5, rotational variance): n loose hops cost
-// up to 1.5 n, so three very loose hops (4.5) lose to four tight ones (~4.0). The fix is a
-// lexicographic cost (hops, then summed rotational variance).
-TEST(AlignmentGraph, DISABLED_FewestHopsEvenWhenTheShortChainIsVeryUncertain) {
+// Fewest hops first, however loose the short chain's links are.
+TEST(AlignmentGraph, FewestHopsEvenWhenTheShortChainIsVeryUncertain) {
   AlignmentGraph graph;
   // Short: alpha - bravo - charlie - delta, each edge with rotational variance 0.6 rad^2.
   graph.set("alpha", "bravo", truthEstimate("alpha", "bravo", 0.6));

@@ -330,11 +330,9 @@ TEST_P(PeerAlignment, SharedWallsWithoutASharedRoomDoNotMoveThePrior) {
   EXPECT_LT(logSE3(prior_T.inverse() * r.T_self_peer).norm(), 1e-9);
 }
 
-// DISABLED: production bug (minor; the daemon also checks associations.rooms). With walls but
-// no room shared, refineAlignment solves the prior alone and reports refined == true although
-// T_self_peer is the prior. Fix: break out of the rounds when associations.rooms is empty
-// (under room_walls_only no factor remains), leaving refined false.
-TEST_P(PeerAlignment, DISABLED_SharedWallsWithoutASharedRoomAreNotARefinement) {
+// With walls but no room shared there is nothing to refine with (walls enter through the
+// shared rooms): refined stays false and T_self_peer is the prior.
+TEST_P(PeerAlignment, SharedWallsWithoutASharedRoomAreNotARefinement) {
   MapLayer p = peer({kR0});
   p.rooms.clear();
   const MapLayer l = local({kR0});
@@ -370,11 +368,9 @@ INSTANTIATE_TEST_SUITE_P(Frames, PeerAlignment,
                                            Frames{"HalfTurn", -1.0, 178.0}),
                          [](const ::testing::TestParamInfo<Frames>& info) { return info.param.name; });
 
-// DISABLED: production bug. associatePeer compares four-wall room sizes as
-// |R_self_peer * (length, width)| against (length, width): right for quarter turns only. Both
-// maps order a room's pairs by their own x axis (the room detector), so at a 55 deg yaw between
-// the maps the sizes mix (5 x 4 m -> 0.4 x 6.4 m) and no four-wall room is associated.
-INSTANTIATE_TEST_SUITE_P(DISABLED_ArbitraryHeading, PeerAlignment,
+// Any heading between the maps: each map orders a room's wall pairs by its own x axis, so a
+// 5 x 4 m room must still match at 20 or -35 deg (it did not when sizes were rotated as vectors).
+INSTANTIATE_TEST_SUITE_P(ArbitraryHeading, PeerAlignment,
                          ::testing::Values(Frames{"FiftyFiveDegrees", 20.0, -35.0}),
                          [](const ::testing::TestParamInfo<Frames>& info) { return info.param.name; });
 

@@ -149,23 +149,18 @@ TEST(RoomPersistence, AKeptCorridorIsDroppedByARoomOnItsMidLine) {
   EXPECT_NE(room, id);
 }
 
-// DISABLED: production bug. RoomMapper::conflicts drops the along-axis offset to a corridor
-// without bound, so any room centred on a kept corridor's mid-line replaces it, even one
-// beyond the corridor's end (a room the corridor leads into). Fix: clamp the removed
-// along-axis component to the corridor's half length (|s| <= length_m / 2).
-TEST(RoomPersistence, DISABLED_ARoomBeyondACorridorsEndDoesNotReplaceIt) {
+// Along a corridor only its own length is the same place: a room beyond its end (one the
+// corridor leads into) does not replace a kept corridor.
+TEST(RoomPersistence, ARoomBeyondACorridorsEndDoesNotReplaceIt) {
   RoomMapper mapper{RoomMapperConfig{}};
   const int id = detect(mapper, corridor(5.0, 5.0, 0, 1, 10.0), 3);  // x in [0, 10]
   const int room = detect(mapper, fourWall(14.0, 5.0, {10, 11, 12, 13}), 1);  // x in [12, 16]
   EXPECT_EQ(ids(mapper), (std::vector<int>{id, room}));
 }
 
-// DISABLED: production bug. Kept rooms are re-admitted in id order and each is checked only
-// against the rooms admitted before it, so when an update misses both a room and the newer
-// confirmed room that replaced it, the stale one (lower id) comes back and the replacement is
-// dropped. Fix: mark a kept room as superseded once a detected room conflicts with it (or
-// re-admit kept rooms most recently seen first).
-TEST(RoomPersistence, DISABLED_TheReplacementWinsWhenBothAreMissed) {
+// When an update misses both a room and the newer confirmed room that replaced it, the
+// replacement comes back (most recently seen first), not the room it replaced.
+TEST(RoomPersistence, TheReplacementWinsWhenBothAreMissed) {
   RoomMapper mapper{RoomMapperConfig{}};
   detect(mapper, fourWall(2.0, 2.0, {0, 1, 2, 3}), 3);
   const int new_id = detect(mapper, fourWall(2.6, 2.0, {10, 11, 12, 13}), 3);
