@@ -84,6 +84,7 @@ void Session::step() {
     // The per-keyframe step (paper §III-A): the S-Graph takes the scan; what changed in it is
     // published (§III-D) and rooms that changed enough get a new descriptor (§III-B).
     sgraph_->addKeyframe(frame, source_->scan(frame));
+    ++map_version_;
     updateRoomDescriptors();
     publishMap();
   }
@@ -170,6 +171,7 @@ void Session::brokerRound(double now_s) {
 
 void Session::finish() {
   sgraph_->finish();
+  ++map_version_;
   updateRoomDescriptors();
   publishMap();
   updateAlignments(robot_time_s_);
@@ -212,6 +214,9 @@ void Session::updateAlignments(double now_s) {
 
   for (const auto& [peer, prior] : priors) {
     const auto& [estimate, from_broker] = prior;
+    const FusionInputs inputs{peer_samples_[peer], map_version_, estimate.T};
+    if (const auto last = refined_from_.find(peer); last != refined_from_.end() && last->second == inputs) continue;
+    refined_from_[peer] = inputs;
     const auto refined = slam::refineAlignment(estimate.T, estimate.covariance, rooms, planes, peerLayer(peer), fusion);
     // A chain becomes our own estimate only once our maps overlap enough to check it.
     const bool checked = refined.refined && !refined.associations.rooms.empty() && refined.associations.planes.size() >= 3;
@@ -219,7 +224,10 @@ void Session::updateAlignments(double now_s) {
   }
 
   for (const auto& [peer, chain] : graph_.reachable(self)) {
-    auto [it, added] = links_.try_emplace(peer, PeerLink{chain, now_s, now_s, {}});
+    PeerLink fresh;
+    fresh.chain = chain;
+    fresh.first_linked_s = fresh.updated_s = now_s;
+    auto [it, added] = links_.try_emplace(peer, std::move(fresh));
     const Isometry3 before = it->second.chain.T_self_target.T;
     it->second.chain = chain;
     const Isometry3 delta = before.inverse() * chain.T_self_target.T;
@@ -271,12 +279,15 @@ void Session::publishOwnEstimate(const std::string& peer, const slam::RefinedAli
 }
 
 void Session::importPeerVertices() {
-  imported_planes_.clear();
   const auto rooms = ownRooms();
   const auto planes = ownPlanes(sgraph_->planes(), config_.agent.name);
   const double gate = config_.fusion.refine.room_distance_m;
   for (auto& [peer, link] : links_) {
     const Isometry3& T_self_peer = link.chain.T_self_target.T;
+    const FusionInputs inputs{peer_samples_[peer], map_version_, T_self_peer};
+    if (link.imported == inputs) continue;
+    link.imported = inputs;
+    link.planes.clear();
     const slam::PeerMapLayer layer = peerLayer(peer);
     link.associations = slam::associatePeer(T_self_peer, rooms, planes, layer, config_.fusion.refine);
     std::map<int, int> room_of, plane_of;
@@ -321,7 +332,7 @@ void Session::importPeerVertices() {
       p.min_map = a.cwiseMin(b);
       p.max_map = a.cwiseMax(b);
       if (p.kind == slam::PlaneKind::kVertical) p.segments_map = {slam::Segment{a, b}};
-      imported_planes_.push_back(p);
+      link.planes.push_back(p);
     }
   }
 }
@@ -331,7 +342,7 @@ slam::MapSnapshot Session::mapWithImports() const {
   for (const auto& [key, imported] : imported_rooms_) {
     if (imported.local_room < 0 && imported.same_as.first.empty()) map.rooms.push_back(imported.room);
   }
-  map.planes.insert(map.planes.end(), imported_planes_.begin(), imported_planes_.end());
+  for (const auto& [peer, link] : links_) map.planes.insert(map.planes.end(), link.planes.begin(), link.planes.end());
   return map;
 }
 
@@ -395,11 +406,11 @@ void Session::onRoomGeometry(const msg::RoomGeometry& s) { broker_.onPeerGeometr
 // Peers' vertices are kept (latest revision per key) and imported once aligned.
 void Session::onRoomVertex(const msg::RoomVertex& s) {
   auto& slot = peer_rooms_[s.agent().to_string()][s.room_id()];
-  if (s.revision() >= slot.revision()) slot = s;
+  if (s.revision() >= slot.revision()) slot = s, ++peer_samples_[s.agent().to_string()];
 }
 void Session::onPlaneVertex(const msg::PlaneVertex& s) {
   auto& slot = peer_planes_[s.agent().to_string()][s.plane_id()];
-  if (s.revision() >= slot.revision()) slot = s;
+  if (s.revision() >= slot.revision()) slot = s, ++peer_samples_[s.agent().to_string()];
 }
 // Every agent's estimates, ours excluded (we know them): the alignment graph's edges.
 void Session::onAlignment(const msg::Alignment& s) {

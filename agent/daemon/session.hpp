@@ -25,11 +25,23 @@ struct FoundAlignment {
 };
 
 // How we reach a peer's map: directly (our estimate and/or theirs, fused) or through others.
+// What a refinement or an import of one peer was computed from: redone only when it changed.
+struct FusionInputs {
+  std::uint64_t peer_samples = 0;   // the peer's vertex samples taken so far
+  std::uint64_t map_version = 0;    // our map's version (keyframes, final optimisation)
+  Isometry3 T_self_peer = Isometry3::Identity();
+  bool operator==(const FusionInputs& o) const {
+    return peer_samples == o.peer_samples && map_version == o.map_version && T_self_peer.matrix() == o.T_self_peer.matrix();
+  }
+};
+
 struct PeerLink {
   AlignmentChain chain;                   // self ... peer, with T_self_peer
   double first_linked_s = 0.0;            // robot time it first became reachable
   double updated_s = 0.0;
   slam::PeerAssociations associations;    // its vertices that are ours too, under the chain
+  std::optional<FusionInputs> imported;   // what its import was computed from
+  std::vector<slam::PlaneLandmark> planes;  // its walls new to us, in our frame
 };
 
 // What we publish of a peer: our own refined estimate of T_self_peer.
@@ -123,7 +135,9 @@ class Session : public Inbox {
     double imported_s = 0.0;
   };
   std::map<std::pair<std::string, std::uint64_t>, Imported> imported_rooms_;
-  std::vector<slam::PlaneLandmark> imported_planes_;
+  std::map<std::string, FusionInputs> refined_from_;          // per peer: the last refinement's inputs
+  std::map<std::string, std::uint64_t> peer_samples_;         // vertex samples taken, by peer
+  std::uint64_t map_version_ = 0;                             // bumped when our map changes
   std::map<int, double> room_first_seen_s_;  // our rooms, robot time of first publication
 };
 
