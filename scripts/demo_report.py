@@ -67,6 +67,27 @@ def time_to_complete(timeline, gt_rooms, t_world_map, tolerance_m=1.0):
     return max(times) if times else None
 
 
+def add_bandwidth_baselines(world, run, report):
+    """Issue 7: what raw map sharing and a descriptor-based system would have sent on the same
+    keyframes, per agent, from build/bin/sgraphs-baseline (skipped if it is not built)."""
+    import os
+    import subprocess
+    tool = Path(os.environ.get("SGRAPHS_BIN_DIR", Path(__file__).resolve().parents[1] / "build" / "bin")) / "sgraphs-baseline"
+    if not tool.exists() or not world.get("scenario"):
+        return
+    out = run / "baselines.json"
+    cmd = [str(tool), "--scenario", str(world["scenario"]), "--seed", str(world.get("seed", 1)),
+           "--run", str(run), "--out", str(out)]
+    for name in report["agents"]:
+        cmd += ["--robot", name]
+    if subprocess.run(cmd, stdout=subprocess.DEVNULL, check=False).returncode != 0:
+        return
+    for name, b in load(out, {}).get("agents", {}).items():
+        if name in report["agents"]:
+            for key in ("baseline_raw_clouds_bytes", "baseline_keyframe_descriptors_bytes"):
+                report["agents"][name][key] = b[key]
+
+
 def main():
     world = yaml.safe_load(Path(sys.argv[1]).read_text())
     run = Path(sys.argv[2])
@@ -95,6 +116,7 @@ def main():
         entry["bytes_received"] = stats.get("bytes_received", 0)
         entry["rejected_samples"] = stats.get("rejected_total", 0)
         report["agents"][name] = entry
+    add_bandwidth_baselines(world, run, report)
     (run / "report.json").write_text(json.dumps(report, indent=1) + "\n")
     print_table(report)
     draw_merged(run, robots, report)

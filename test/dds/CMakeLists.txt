@@ -1,3 +1,10 @@
 if(TARGET sgraphs_agent_daemon)
-  sgraphs_add_test(dds_tests SOURCES validation_test.cpp LIBS sgraphs_agent_daemon LABELS unit)
+  sgraphs_add_test(dds_tests SOURCES validation_test.cpp traffic_test.cpp
+                   LIBS sgraphs_agent_daemon LABELS unit)
+endif()
+# bench/ is configured after test/, so the baseline source is compiled in directly.
+if(TARGET sgraphs_descriptor)
+  sgraphs_add_test(bandwidth_baseline_tests
+                   SOURCES bandwidth_baseline_test.cpp ${PROJECT_SOURCE_DIR}/bench/bandwidth/baseline.cpp
+                   LIBS sgraphs_descriptor LABELS unit)
 endif()
