@@ -3,11 +3,11 @@
 namespace sgraphs::dds {
 
 std::uint64_t wireBytes(std::uint64_t serialized) {
-  constexpr std::uint64_t kPerDatagram = 20 + 8 + 20 + 12 + 60;
-  constexpr std::uint64_t kFragment = 64000;  // Fast DDS' UDP fragment payload, about
   const std::uint64_t payload = serialized + 4;
-  const std::uint64_t datagrams = (payload + kFragment - 1) / kFragment;
-  return payload + datagrams * kPerDatagram;
+  // A sample that fits one UDP datagram (64 KB on loopback and in Fast DDS) goes as DATA.
+  if (payload + kDatagramOverheadBytes <= 65500) return payload + kDatagramOverheadBytes;
+  const std::uint64_t fragments = (payload + kFragmentBytes - 1) / kFragmentBytes;
+  return payload + fragments * kFragmentOverheadBytes;
 }
 
 TopicTraffic& TrafficCounters::topic(const std::string& name) {

@@ -17,9 +17,16 @@ struct TopicTraffic {
   std::atomic<std::uint64_t> bytes_received{0};
 };
 
-// Estimated bytes on the wire for one sample of `serialized` bytes delivered to one reader:
-// the CDR payload with its encapsulation, plus per datagram the IPv4 (20), UDP (8), RTPS
-// header (20), INFO_TS (12) and DATA / DATA_FRAG submessage with key-hash inline QoS (~60).
+// Estimated IP bytes on the wire for one sample of `serialized` CDR bytes sent to one reader:
+// the payload with its 4-byte encapsulation header, plus per datagram IPv4 (20), UDP (8),
+// RTPS header (20), INFO_DST (16), INFO_TS (12), the DATA submessage header (24; DATA_FRAG
+// 36) and the 60-byte vendor submessage (0x80) that this Fast DDS build, compiled with the
+// statistics module, appends to every datagram. Fast DDS 2.9 sends no inline QoS with these
+// samples. Checked against tshark on loopback (docs/BANDWIDTH.md): 160 bytes per datagram.
+// Samples above one datagram go as DATA_FRAG, kFragmentBytes of payload per datagram.
+inline constexpr std::uint64_t kDatagramOverheadBytes = 20 + 8 + 20 + 16 + 12 + 24 + 60;
+inline constexpr std::uint64_t kFragmentOverheadBytes = kDatagramOverheadBytes + 12;
+inline constexpr std::uint64_t kFragmentBytes = 64000;
 std::uint64_t wireBytes(std::uint64_t serialized);
 
 class TrafficCounters {

@@ -1,5 +1,6 @@
-// The wire-size estimate of common/dds/traffic: payload plus per-datagram headers, with the
-// number of datagrams following Fast DDS' fragmentation.
+// The wire-size estimate of common/dds/traffic against what tshark showed on loopback
+// (docs/BANDWIDTH.md): one PlaneVertex sample of 200 CDR bytes was a 364-byte IP datagram,
+// a RoomGeometry sample of ~32 KB one datagram 160 bytes larger than its payload.
 #include <gtest/gtest.h>
 
 #include "common/dds/traffic.hpp"
@@ -7,20 +8,24 @@
 namespace sgraphs::dds {
 namespace {
 
-TEST(WireBytes, SmallSampleIsOneDatagram) {
-  const auto small = wireBytes(100);
-  EXPECT_GT(small, 100u + 4u);
-  EXPECT_LT(small, 100u + 200u);
-  // Linear in the payload while it fits one datagram.
-  EXPECT_EQ(wireBytes(1100) - small, 1000u);
+TEST(WireBytes, MatchesCapturedSmallSample) {
+  EXPECT_EQ(wireBytes(200), 364u);  // PlaneVertex, captured
+  EXPECT_EQ(wireBytes(1100) - wireBytes(100), 1000u);  // linear within one datagram
+}
+
+TEST(WireBytes, MatchesCapturedLargeSampleInOneDatagram) {
+  // RoomGeometry as captured: 32187 IP bytes for 32023 CDR bytes (+ 4 encapsulation).
+  EXPECT_EQ(wireBytes(32023), 32187u);
+  EXPECT_EQ(wireBytes(65500 - 164), 65500u);  // the largest single DATA datagram
 }
 
 TEST(WireBytes, LargeSampleIsFragmented) {
-  // Each extra datagram costs its headers again: more than the payload alone.
   const std::uint64_t big = 300000;
-  const auto bytes = wireBytes(big);
-  EXPECT_GT(bytes - big, 4u * (wireBytes(100) - 100u));
-  EXPECT_LT(bytes, big + big / 10);
+  const std::uint64_t fragments = (big + 4 + kFragmentBytes - 1) / kFragmentBytes;  // 5
+  EXPECT_EQ(wireBytes(big), big + 4 + fragments * kFragmentOverheadBytes);
+  EXPECT_GT(wireBytes(65500), 65500u + 4u + kDatagramOverheadBytes);  // two DATA_FRAGs
+  // Within 1% of the payload: headers are small next to 64 KB fragments.
+  EXPECT_LT(wireBytes(big), big + big / 100);
 }
 
 }  // namespace
