@@ -31,17 +31,11 @@ def _ints(text):
 
 
 def read(pcap):
-    cmd = ["tshark", "-r", str(pcap), "-o", "rtps.enable_max_array_data_type_elements:FALSE",
-           "-d", "udp.port==7400-65535,rtps", "-Y", "rtps", "-T", "fields",
+    cmd = ["tshark", "-r", str(pcap), "-Y", "rtps", "-T", "fields",
            "-E", "separator=|", "-E", "occurrence=a", "-E", "aggregator=,"]
     for f in FIELDS:
         cmd += ["-e", f]
-    out = subprocess.run(cmd, capture_output=True, text=True, check=False)
-    if out.returncode != 0 and not out.stdout:
-        # Older dissectors lack the preference; retry without it.
-        cmd = [c for c in cmd if not c.startswith("rtps.enable_max")]
-        cmd.remove("-o")
-        out = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True)
     rows = []
     for line in out.stdout.splitlines():
         parts = line.split("|")
@@ -84,7 +78,10 @@ def analyse(pcap, multicast_port):
             if entity & 0xC0:  # builtin (0xc2, 0xc3, ...) vs user (0x02, 0x03) writer
                 category = category or "discovery"
             else:
-                category = writers.get(src + f"{entity:08x}", "unknown_user_topic")
+                # tshark names the topic of user submessages itself (from the SEDP it saw).
+                inferred = [t for t in r["rtps.param.topicName"].split(",") if t]
+                category = writers.get(src + f"{entity:08x}",
+                                       inferred[0] if inferred else "unknown_user_topic")
                 break
         if category is None:
             category = "control"

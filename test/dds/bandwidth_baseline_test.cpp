@@ -7,16 +7,16 @@
 namespace sgraphs::bandwidth {
 namespace {
 
-// A descriptor with one occupied sector at `sector` (its yaw is what tells rooms apart here).
-ScanContext oneSector(int sector) {
+// A descriptor with one occupied ring: the same ring matches at any yaw (distance 0), two
+// different rings never (orthogonal columns, distance 1).
+ScanContext oneRing(int ring) {
   Eigen::MatrixXd cells = Eigen::MatrixXd::Zero(20, 60);
-  cells.col(sector).setConstant(2.0);
-  cells.col((sector + 1) % 60).setConstant(1.0);
+  cells.row(ring).setConstant(2.0);
   return ScanContext(cells, 20.0);
 }
 
-KeyframeSummary keyframe(double t, std::uint64_t points, std::uint64_t voxels, int sector) {
-  return KeyframeSummary{t, points, voxels, oneSector(sector)};
+KeyframeSummary keyframe(double t, std::uint64_t points, std::uint64_t voxels, int ring) {
+  return KeyframeSummary{t, points, voxels, oneRing(ring)};
 }
 
 const WireModel kPayloadOnly = [](std::uint64_t payload) { return payload; };
@@ -25,7 +25,7 @@ TEST(BandwidthBaseline, RawCloudsAreEveryKeyframeToEveryPeer) {
   BaselineConfig config;
   std::map<std::string, std::vector<KeyframeSummary>> frames;
   frames["a"] = {keyframe(1.0, 1000, 100, 0), keyframe(2.0, 2000, 200, 10)};
-  frames["b"] = {keyframe(1.5, 500, 50, 20)};
+  frames["b"] = {keyframe(1.5, 500, 50, 19)};
   frames["c"] = {};
   const auto result = computeBaselines(frames, config, kPayloadOnly);
   // Two peers each: (64 + 16 * points) per keyframe per peer.
@@ -38,12 +38,11 @@ TEST(BandwidthBaseline, RawCloudsAreEveryKeyframeToEveryPeer) {
 
 TEST(BandwidthBaseline, CandidateCloudsOncePerKeyframeAndPeer) {
   BaselineConfig config;
-  config.sc_search_radius_sectors = 0;  // no yaw search: equal sectors match, others do not
   std::map<std::string, std::vector<KeyframeSummary>> frames;
   // a's second keyframe matches both of b's (same descriptor), later than both: a sends it
   // once; a's first keyframe matches nothing.
-  frames["a"] = {keyframe(1.0, 1000, 100, 0), keyframe(5.0, 1000, 300, 30)};
-  frames["b"] = {keyframe(2.0, 1000, 50, 30), keyframe(3.0, 1000, 60, 30)};
+  frames["a"] = {keyframe(1.0, 1000, 100, 0), keyframe(5.0, 1000, 300, 7)};
+  frames["b"] = {keyframe(2.0, 1000, 50, 7), keyframe(3.0, 1000, 60, 7)};
   const auto result = computeBaselines(frames, config, kPayloadOnly);
   const std::uint64_t descriptor = 64 + 4 * 20 * 60;
   const auto& a = result.at("a");
