@@ -26,6 +26,7 @@ dds:
   liveliness_lease_s: 2.0  # a silent peer is dropped after this long (s)
   bulk_bytes_per_s: 4000000  # flow controller rate of room geometry (bytes/s)
   max_instances: 20000   # rooms / planes per keyed topic (Fast DDS' default of 10 drops writes)
+  user_multicast: ""     # "" = user data unicast per reader; "239.255.0.2" = one multicast send
 
 limits:                  # bounds on samples received from peers
   max_descriptor_cells: 36000

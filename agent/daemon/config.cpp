@@ -1,5 +1,6 @@
 #include "agent/daemon/config.hpp"
 
+#include <arpa/inet.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -113,6 +114,7 @@ std::map<std::string, Setter> keyTable(AgentConfig& c) {
       {"dds.liveliness_lease_s", bind(&c.dds.liveliness_lease_s)},
       {"dds.bulk_bytes_per_s", bind(&c.dds.bulk_bytes_per_s)},
       {"dds.max_instances", bind(&c.dds.max_instances)},
+      {"dds.user_multicast", bind(&c.dds.user_multicast)},
       {"limits.max_descriptor_cells", bind(&c.limits.max_descriptor_cells)},
       {"limits.max_geometry_points", bind(&c.limits.max_geometry_points)},
       {"limits.max_alignment_rooms", bind(&c.limits.max_alignment_rooms)},
@@ -164,6 +166,13 @@ std::string check(const AgentConfig& c) {
   if (c.dds.liveliness_lease_s <= 0.0) return "dds.liveliness_lease_s: must be > 0";
   if (c.dds.bulk_bytes_per_s <= 0.0) return "dds.bulk_bytes_per_s: must be > 0";
   if (c.dds.max_instances == 0) return "dds.max_instances: must be > 0";
+  if (!c.dds.user_multicast.empty()) {
+    in_addr group{};
+    if (inet_pton(AF_INET, c.dds.user_multicast.c_str(), &group) != 1 ||
+        (ntohl(group.s_addr) >> 28) != 0xE) {
+      return "dds.user_multicast: must be empty or an IPv4 multicast address (224.0.0.0/4)";
+    }
+  }
   if (!c.dds.multicast && c.dds.initial_peers.empty() && c.dds.discovery_server.empty()) {
     return "dds.initial_peers: required when dds.multicast is false (no way to find peers)";
   }

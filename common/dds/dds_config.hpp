@@ -19,6 +19,10 @@ struct DdsConfig {
   double liveliness_lease_s = 2.0;                   // a peer is lost after this long unheard
   double bulk_bytes_per_s = 4.0e6;                   // flow controller rate of bulk topics
   std::uint32_t max_instances = 20000;               // per keyed state topic (rooms, planes)
+  std::string user_multicast;                        // "" = user data unicast to each reader;
+                                                     // "239.255.0.2": readers also listen on that
+                                                     // group (port 7401 + 250·domain), so a writer
+                                                     // sends one datagram per sample, not N - 1
 };
 
 }  // namespace sgraphs::dds

@@ -45,10 +45,12 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
   bool write(const T& sample) {
     T copy = sample;  // Fast DDS takes a non-const pointer
     if (!writer_->write(&copy)) return false;
-    // Fast DDS sends one copy per matched remote reader (unicast); our own readers get theirs
-    // in-process. Samples kept for late joiners (transient-local) are not counted again.
+    // Fast DDS sends one copy per matched remote reader (unicast), or one to the readers'
+    // multicast group; our own readers get theirs in-process. Samples kept for late joiners
+    // (transient-local) and repairs are not counted again.
     traffic_.samples_sent += 1;
-    traffic_.bytes_sent += remoteReaders() * wireBytes(T::getCdrSerializedSize(sample));
+    traffic_.bytes_sent += sentBytes(T::getCdrSerializedSize(sample), remoteReaders(),
+                                     !participant_.config().user_multicast.empty());
     return true;
   }
 

@@ -1,5 +1,7 @@
 #include "common/dds/qos.hpp"
 
+#include <fastrtps/utils/IPLocator.h>
+
 #include "common/dds/participant.hpp"
 
 namespace sgraphs::dds {
@@ -54,6 +56,14 @@ fdds::DataReaderQos readerQos(TopicKind kind, const DdsConfig& config) {
   applyCommon(qos, kind, config);
   qos.endpoint().history_memory_policy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  if (!config.user_multicast.empty()) {
+    // Every reader of the group on the domain's user multicast port: a writer then sends each
+    // sample once for all of them instead of once per reader (issue 7, docs/BANDWIDTH.md).
+    eprosima::fastrtps::rtps::Locator_t group;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(group, config.user_multicast);
+    group.port = static_cast<uint32_t>(7401 + 250 * config.domain_id);
+    qos.endpoint().multicast_locator_list.push_back(group);
+  }
   return qos;
 }
 

@@ -10,6 +10,12 @@ std::uint64_t wireBytes(std::uint64_t serialized) {
   return payload + fragments * kFragmentOverheadBytes;
 }
 
+std::uint64_t sentBytes(std::uint64_t serialized, std::uint64_t remote_readers, bool multicast) {
+  if (remote_readers == 0) return 0;
+  if (multicast) return wireBytes(serialized) - kInfoDstBytes;
+  return remote_readers * wireBytes(serialized);
+}
+
 TopicTraffic& TrafficCounters::topic(const std::string& name) {
   std::lock_guard<std::mutex> lock(mutex_);
   return topics_[name];

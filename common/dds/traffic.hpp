@@ -29,6 +29,12 @@ inline constexpr std::uint64_t kFragmentOverheadBytes = kDatagramOverheadBytes +
 inline constexpr std::uint64_t kFragmentBytes = 64000;
 std::uint64_t wireBytes(std::uint64_t serialized);
 
+// What one write costs the sender: a copy per matched remote reader when user data is unicast;
+// one datagram for all of them when the readers listen on a multicast group (dds.user_multicast,
+// captured: Fast DDS then sends only to the group, without the 16-byte INFO_DST).
+inline constexpr std::uint64_t kInfoDstBytes = 16;
+std::uint64_t sentBytes(std::uint64_t serialized, std::uint64_t remote_readers, bool multicast);
+
 class TrafficCounters {
  public:
   TopicTraffic& topic(const std::string& name);

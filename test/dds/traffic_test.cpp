@@ -20,12 +20,22 @@ TEST(WireBytes, MatchesCapturedLargeSampleInOneDatagram) {
 }
 
 TEST(WireBytes, LargeSampleIsFragmented) {
+  // A 1 MB sample goes out in 16 fragments, each with its own headers.
+  EXPECT_EQ(wireBytes(1'000'000), 1'000'004u + 16u * kFragmentOverheadBytes);
   const std::uint64_t big = 300000;
   const std::uint64_t fragments = (big + 4 + kFragmentBytes - 1) / kFragmentBytes;  // 5
   EXPECT_EQ(wireBytes(big), big + 4 + fragments * kFragmentOverheadBytes);
   EXPECT_GT(wireBytes(65500), 65500u + 4u + kDatagramOverheadBytes);  // two DATA_FRAGs
   // Within 1% of the payload: headers are small next to 64 KB fragments.
   EXPECT_LT(wireBytes(big), big + big / 100);
+}
+
+TEST(SentBytes, UnicastPerReaderMulticastOnce) {
+  EXPECT_EQ(sentBytes(200, 0, false), 0u);
+  EXPECT_EQ(sentBytes(200, 0, true), 0u);  // nobody listening: nothing sent
+  EXPECT_EQ(sentBytes(200, 3, false), 3 * 364u);
+  EXPECT_EQ(sentBytes(200, 3, true), 348u);  // captured: the group datagram has no INFO_DST
+  EXPECT_EQ(sentBytes(200, 1, true), sentBytes(200, 7, true));
 }
 
 }  // namespace

@@ -92,11 +92,5 @@ TEST(Validation, CountersCountPerReason) {
   EXPECT_EQ(snapshot.at("oversize"), 0u);
 }
 
-TEST(Traffic, WireBytesAddPerDatagramOverhead) {
-  EXPECT_EQ(wireBytes(100), 104u + 120u);
-  // A 1 MB sample goes out in 16 fragments, each with its own headers.
-  EXPECT_EQ(wireBytes(1'000'000), 1'000'004u + 16u * 120u);
-}
-
 }  // namespace
 }  // namespace sgraphs::dds
