@@ -7,6 +7,7 @@
 // baselines are charged the same RTPS/UDP/IP overhead as the agents' own samples.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -23,6 +24,7 @@ struct BaselineConfig {
   double candidate_voxel_m = 0.5;       // clouds sent for candidate matches
   double sc_threshold = 0.2;            // Scan Context distance below which a pair is a candidate
   int sc_search_radius_sectors = 3;     // around the sector-key yaw guess (-1: all shifts)
+  std::size_t sc_ring_key_neighbours = 10;  // per keyframe and peer, compared in full
   ScanContextConfig scan_context{20, 60, 20.0, 3.0};  // 20 x 60 cells, sent as float32
 };
 
@@ -58,7 +60,9 @@ struct AgentBaselines {
 // Bytes on the wire for one message of `payload` bytes to one reader.
 using WireModel = std::function<std::uint64_t(std::uint64_t payload)>;
 
-// Every agent sends to every other agent (N - 1 readers). For a candidate pair, the owner of
+// Every agent sends to every other agent (N - 1 readers). Candidates are searched as Scan
+// Context does (ring-key nearest neighbours, then the full distance), from both sides. For a
+// candidate pair, the owner of
 // the later keyframe sends its voxelised cloud to the other agent, once per keyframe and peer
 // (a lower bound: real systems also exchange clouds for rejected candidates more than once).
 std::map<std::string, AgentBaselines> computeBaselines(
