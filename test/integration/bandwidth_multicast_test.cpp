@@ -1,0 +1,61 @@
+// dds.user_multicast (issue 7): with the readers on a multicast group, three agents still get
+// every synthetic sample of the others, and a writer's counters charge each sample once for
+// both readers, so the bytes received over all agents are about twice those sent (unicast:
+// equal). UDP only, loopback, DDS domain 105.
+#include <gtest/gtest.h>
+
+#include "test/support/agent_process.hpp"
+
+namespace sgraphs::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Samples `agent` took from `peer` on `topic`, by received.json.
+std::size_t receivedFrom(const AgentProcess& agent, const std::string& topic,
+                         const std::string& peer) {
+  const auto received = agent.read("received.json");
+  if (!received || !received->contains(topic) || !(*received)[topic].contains(peer)) return 0;
+  return (*received)[topic][peer].size();
+}
+
+TEST(BandwidthMulticast, EveryoneGetsEverythingAndEachSampleIsCountedOnce) {
+  const auto dir = testDir("bandwidth-multicast");
+  const std::vector<std::pair<std::string, int>> agents_planes{{"a", 6}, {"b", 7}, {"c", 8}};
+  std::vector<std::unique_ptr<AgentProcess>> agents;
+  for (const auto& [name, planes] : agents_planes) {
+    agents.push_back(std::make_unique<AgentProcess>(
+        name, dir,
+        std::vector<std::string>{"dds.domain_id=105", "dds.shared_memory=false",
+                                 "dds.user_multicast=239.255.0.2", "agent.stats_period_s=0.2",
+                                 "synthetic.rooms=3", "synthetic.planes=" + std::to_string(planes)}));
+  }
+  for (const auto& agent : agents) {
+    EXPECT_TRUE(eventually(20s, [&] {
+      for (const auto& [peer, planes] : agents_planes) {
+        if (peer == agent->name()) continue;
+        if (receivedFrom(*agent, "plane_vertices", peer) != static_cast<std::size_t>(planes) ||
+            receivedFrom(*agent, "room_descriptors", peer) != 3u) {
+          return false;
+        }
+      }
+      return true;
+    })) << agent->name() << " did not get every sample of the others over multicast";
+  }
+  std::this_thread::sleep_for(1s);  // a last stats.json after the last sample
+  double sent = 0.0, received = 0.0;
+  for (const auto& agent : agents) {
+    const auto stats = agent->read("stats.json");
+    ASSERT_TRUE(stats.has_value());
+    const auto& planes = (*stats)["topics"]["sgraphs/plane_vertices"];
+    sent += planes["bytes_sent"].get<double>();
+    received += planes["bytes_received"].get<double>();
+  }
+  ASSERT_GT(sent, 0.0);
+  // Two readers per sample; a group datagram lacks INFO_DST (16 of ~360 bytes): 2 x 1.05.
+  EXPECT_NEAR(received / sent, 2.0 * 364.0 / 348.0, 0.15);
+  for (auto& agent : agents) EXPECT_EQ(agent->stop(), 0) << agent->name();
+}
+
+}  // namespace
+}  // namespace sgraphs::test
