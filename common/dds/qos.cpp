@@ -20,7 +20,9 @@ void applyCommon(Qos& qos, TopicKind kind, const DdsConfig& config) {
   qos.durability().kind =
       durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = kind == TopicKind::kRequest ? 8 : 1;
+  // Addressed topics keep a few samples per key: an answer queued for one requester must not be
+  // replaced by the answer for the same room to another before it is sent.
+  qos.history().depth = kind == TopicKind::kRequest ? 8 : kind == TopicKind::kBulk ? 4 : 1;
   const auto instances = static_cast<int32_t>(config.max_instances);
   qos.resource_limits().max_instances = instances;
   qos.resource_limits().max_samples_per_instance = qos.history().depth;
@@ -56,7 +58,9 @@ fdds::DataReaderQos readerQos(TopicKind kind, const DdsConfig& config) {
   applyCommon(qos, kind, config);
   qos.endpoint().history_memory_policy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  if (!config.user_multicast.empty()) {
+  // Addressed topics (requests, bulk geometry) stay unicast: writers filter them per reader.
+  const bool addressed = kind == TopicKind::kRequest || kind == TopicKind::kBulk;
+  if (!config.user_multicast.empty() && !addressed) {
     // Every reader of the group on the domain's user multicast port: a writer then sends each
     // sample once for all of them instead of once per reader (issue 7, docs/BANDWIDTH.md).
     eprosima::fastrtps::rtps::Locator_t group;

@@ -1,7 +1,6 @@
 // dds.user_multicast (issue 7): with the readers on a multicast group, three agents still get
 // every synthetic sample of the others, and a writer's counters charge each sample once for
-// both readers, so the bytes received over all agents are about twice those sent (unicast:
-// equal). UDP only, loopback, DDS domain 105.
+// both readers (unicast: once per reader). UDP only, loopback, DDS domain 105.
 #include <gtest/gtest.h>
 
 #include "test/support/agent_process.hpp"
@@ -42,18 +41,20 @@ TEST(BandwidthMulticast, EveryoneGetsEverythingAndEachSampleIsCountedOnce) {
       return true;
     })) << agent->name() << " did not get every sample of the others over multicast";
   }
-  std::this_thread::sleep_for(1s);  // a last stats.json after the last sample
-  double sent = 0.0, received = 0.0;
+  std::this_thread::sleep_for(4s);  // status samples (1 Hz) written with both peers matched
   for (const auto& agent : agents) {
     const auto stats = agent->read("stats.json");
     ASSERT_TRUE(stats.has_value());
-    const auto& planes = (*stats)["topics"]["sgraphs/plane_vertices"];
-    sent += planes["bytes_sent"].get<double>();
-    received += planes["bytes_received"].get<double>();
+    const auto& status = (*stats)["topics"]["sgraphs/status"];
+    const double sent_per_sample =
+        status["bytes_sent"].get<double>() / status["samples_sent"].get<double>();
+    const double received_per_sample =
+        status["bytes_received"].get<double>() / status["samples_received"].get<double>();
+    // One group datagram per sample for both readers (unicast would charge two): the size of
+    // one received copy less INFO_DST (16 B); samples written before matching lower it.
+    EXPECT_LE(sent_per_sample, received_per_sample - 16.0 + 1.0) << agent->name();
+    EXPECT_GT(sent_per_sample, 0.6 * received_per_sample) << agent->name();
   }
-  ASSERT_GT(sent, 0.0);
-  // Two readers per sample; a group datagram lacks INFO_DST (16 of ~360 bytes): 2 x 1.05.
-  EXPECT_NEAR(received / sent, 2.0 * 364.0 / 348.0, 0.15);
   for (auto& agent : agents) EXPECT_EQ(agent->stop(), 0) << agent->name();
 }
 
