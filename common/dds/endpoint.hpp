@@ -11,7 +11,6 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
-#include <algorithm>
 #include <atomic>
 #include <functional>
 #include <stdexcept>
@@ -52,10 +51,10 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
     // multicast group; our own readers get theirs in-process. Samples kept for late joiners
     // (transient-local) and repairs are not counted again.
     traffic_.samples_sent += 1;
-    const std::uint64_t readers = addressed_ ? std::min<std::uint64_t>(remoteReaders(), 1)
-                                             : remoteReaders();
-    traffic_.bytes_sent += sentBytes(T::getCdrSerializedSize(sample), readers,
-                                     !addressed_ && !participant_.config().user_multicast.empty());
+    const auto size = T::getCdrSerializedSize(sample);
+    traffic_.bytes_sent += addressed_ ? addressedSentBytes(size, remoteReaders())
+                                      : sentBytes(size, remoteReaders(),
+                                                  !participant_.config().user_multicast.empty());
     return true;
   }
 
