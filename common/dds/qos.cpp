@@ -20,9 +20,11 @@ void applyCommon(Qos& qos, TopicKind kind, const DdsConfig& config) {
   qos.durability().kind =
       durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  // Addressed topics keep a few samples per key: an answer queued for one requester must not be
-  // replaced by the answer for the same room to another before it is sent.
-  qos.history().depth = kind == TopicKind::kRequest ? 8 : kind == TopicKind::kBulk ? 4 : 1;
+  // Bulk stays keep-last 1 per (owner, room): with 4, queued answers behind the flow controller
+  // made Fast DDS 2.9 deadlock when a peer left (StatefulWriter::matched_reader_remove against
+  // the async sender; fixed upstream after 2.9). An answer can still be replaced by the one for
+  // the same room to another requester before it is sent (docs/BANDWIDTH.md).
+  qos.history().depth = kind == TopicKind::kRequest ? 8 : 1;
   const auto instances = static_cast<int32_t>(config.max_instances);
   qos.resource_limits().max_instances = instances;
   qos.resource_limits().max_samples_per_instance = qos.history().depth;
