@@ -40,13 +40,6 @@ Transport::Transport(const dds::DdsConfig& config, const dds::ValidationLimits& 
   participant_ = std::make_unique<dds::Participant>(config, "sgraphs-agent/" + self);
   auto& p = *participant_;
   using K = dds::TopicKind;
-  // Requests go to the room's owner only, geometry to its requester only (writer-side filter).
-  p.addressedFilters().add<msg::GeometryRequest>(
-      msg::GeometryRequestPubSubType().getName(),
-      [](const msg::GeometryRequest& s) { return s.owner().to_string(); });
-  p.addressedFilters().add<msg::RoomGeometry>(
-      msg::RoomGeometryPubSubType().getName(),
-      [](const msg::RoomGeometry& s) { return s.requester().to_string(); });
   status_w_ = std::make_unique<dds::Writer<msg::AgentStatus, msg::AgentStatusPubSubType>>(
       p, topics::kStatus, K::kStatus, traffic_);
   descriptor_w_ =
@@ -58,9 +51,9 @@ Transport::Transport(const dds::DdsConfig& config, const dds::ValidationLimits& 
       p, topics::kPlaneVertices, K::kState, traffic_);
   request_w_ =
       std::make_unique<dds::Writer<msg::GeometryRequest, msg::GeometryRequestPubSubType>>(
-          p, topics::kGeometryRequests, K::kRequest, traffic_, /*addressed=*/true);
+          p, topics::kGeometryRequests, K::kRequest, traffic_);
   geometry_w_ = std::make_unique<dds::Writer<msg::RoomGeometry, msg::RoomGeometryPubSubType>>(
-      p, topics::kRoomGeometry, K::kBulk, traffic_, /*addressed=*/true);
+      p, topics::kRoomGeometry, K::kBulk, traffic_);
   alignment_w_ = std::make_unique<dds::Writer<msg::Alignment, msg::AlignmentPubSubType>>(
       p, topics::kAlignments, K::kState, traffic_);
 
@@ -98,21 +91,18 @@ Transport::Transport(const dds::DdsConfig& config, const dds::ValidationLimits& 
       [this](msg::PlaneVertex&& s, const fdds::SampleInfo&) {
         accept(std::move(s), topics::kPlaneVertices);
       });
-  // Requests and geometry not addressed to us are filtered out (by the writer where it can),
-  // and not ours to judge if one still arrives.
+  // Requests and geometry not addressed to us are not ours to judge.
   request_r_ =
       std::make_unique<dds::Reader<msg::GeometryRequest, msg::GeometryRequestPubSubType>>(
           p, topics::kGeometryRequests, K::kRequest, traffic_,
           [this](msg::GeometryRequest&& s, const fdds::SampleInfo&) {
             if (s.owner() == self_) accept(std::move(s), topics::kGeometryRequests);
-          },
-          nullptr, self);
+          });
   geometry_r_ = std::make_unique<dds::Reader<msg::RoomGeometry, msg::RoomGeometryPubSubType>>(
       p, topics::kRoomGeometry, K::kBulk, traffic_,
       [this](msg::RoomGeometry&& s, const fdds::SampleInfo&) {
         if (s.requester() == self_) accept(std::move(s), topics::kRoomGeometry);
-      },
-      nullptr, self);
+      });
   alignment_r_ = std::make_unique<dds::Reader<msg::Alignment, msg::AlignmentPubSubType>>(
       p, topics::kAlignments, K::kState, traffic_,
       [this](msg::Alignment&& s, const fdds::SampleInfo&) {

@@ -26,11 +26,9 @@ namespace sgraphs::dds {
 template <class T, class PubSubType>
 class Writer : public eprosima::fastdds::dds::DataWriterListener {
  public:
-  // `addressed`: every sample names one reader (AddressedFilterFactory) and the readers filter,
-  // so a write goes to one of them, not to all.
   Writer(Participant& participant, const std::string& topic_name, TopicKind kind,
-         TrafficCounters& counters, bool addressed = false)
-      : participant_(participant), traffic_(counters.topic(topic_name)), addressed_(addressed) {
+         TrafficCounters& counters)
+      : participant_(participant), traffic_(counters.topic(topic_name)) {
     auto* topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     writer_ = participant.publisher()->create_datawriter(topic, writerQos(kind, participant.config()),
                                                          this);
@@ -51,10 +49,8 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
     // multicast group; our own readers get theirs in-process. Samples kept for late joiners
     // (transient-local) and repairs are not counted again.
     traffic_.samples_sent += 1;
-    const auto size = T::getCdrSerializedSize(sample);
-    traffic_.bytes_sent += addressed_ ? addressedSentBytes(size, remoteReaders())
-                                      : sentBytes(size, remoteReaders(),
-                                                  !participant_.config().user_multicast.empty());
+    traffic_.bytes_sent += sentBytes(T::getCdrSerializedSize(sample), remoteReaders(),
+                                     !participant_.config().user_multicast.empty());
     return true;
   }
 
@@ -73,7 +69,6 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
  private:
   Participant& participant_;
   TopicTraffic& traffic_;
-  bool addressed_;
   std::atomic<std::uint64_t> remote_readers_{0};
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
@@ -85,20 +80,14 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   using LivelinessHandler =
       std::function<void(const eprosima::fastdds::dds::LivelinessChangedStatus&)>;
 
-  // A non-empty `addressed_to` subscribes to the samples addressed to that name only
-  // (Participant::addressedTopic), filtered by the writers that can.
   Reader(Participant& participant, const std::string& topic_name, TopicKind kind,
          TrafficCounters& counters, SampleHandler on_sample,
-         LivelinessHandler on_liveliness = nullptr, const std::string& addressed_to = {})
+         LivelinessHandler on_liveliness = nullptr)
       : participant_(participant),
         traffic_(counters.topic(topic_name)),
         on_sample_(std::move(on_sample)),
         on_liveliness_(std::move(on_liveliness)) {
-    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
-    eprosima::fastdds::dds::TopicDescription* topic =
-        addressed_to.empty() ? static_cast<eprosima::fastdds::dds::TopicDescription*>(
-                                   participant.topic(topic_name, type))
-                             : participant.addressedTopic(topic_name, type, addressed_to);
+    auto* topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     reader_ = participant.subscriber()->create_datareader(
         topic, readerQos(kind, participant.config()), this);
     if (reader_ == nullptr) throw std::runtime_error("cannot create DDS reader on " + topic_name);

@@ -158,12 +158,6 @@ Participant::Participant(const DdsConfig& config, const std::string& name) : con
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(config.domain_id));
   }
-  if (participant_->register_content_filter_factory(kAddressedFilterClass, &filters_) !=
-      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    factory->delete_participant(participant_);
-    throw std::runtime_error("cannot register the DDS content filter " +
-                             std::string(kAddressedFilterClass));
-  }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
@@ -175,7 +169,6 @@ Participant::Participant(const DdsConfig& config, const std::string& name) : con
 Participant::~Participant() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
-  participant_->unregister_content_filter_factory(kAddressedFilterClass);
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
@@ -191,19 +184,6 @@ fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type)
   if (topic == nullptr) throw std::runtime_error("cannot create DDS topic " + name);
   topics_.emplace(name, topic);
   return topic;
-}
-
-fdds::TopicDescription* Participant::addressedTopic(const std::string& name,
-                                                   fdds::TypeSupport type,
-                                                   const std::string& address) {
-  auto* related = topic(name, type);
-  const std::string filtered = name + "/to/" + address;
-  std::lock_guard<std::mutex> lock(topics_mutex_);
-  if (auto* existing = participant_->lookup_topicdescription(filtered)) return existing;
-  auto* cft = participant_->create_contentfilteredtopic(filtered, related, "address", {address},
-                                                        kAddressedFilterClass);
-  if (cft == nullptr) throw std::runtime_error("cannot create the filtered DDS topic " + filtered);
-  return cft;
 }
 
 }  // namespace sgraphs::dds

@@ -13,7 +13,6 @@
 #include <mutex>
 #include <string>
 
-#include "common/dds/addressed_filter.hpp"
 #include "common/dds/dds_config.hpp"
 
 namespace sgraphs::dds {
@@ -32,13 +31,6 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(const std::string& name,
                                        eprosima::fastdds::dds::TypeSupport type);
 
-  // A view of `name` holding only the samples addressed to `address` (AddressedFilterFactory;
-  // the type must have been added to addressedFilters()), created on first use.
-  eprosima::fastdds::dds::TopicDescription* addressedTopic(const std::string& name,
-                                                           eprosima::fastdds::dds::TypeSupport type,
-                                                           const std::string& address);
-  AddressedFilterFactory& addressedFilters() { return filters_; }
-
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
@@ -46,7 +38,6 @@ class Participant {
 
  private:
   DdsConfig config_;
-  AddressedFilterFactory filters_;  // outlives the participant's filtered topics
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

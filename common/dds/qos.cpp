@@ -20,10 +20,6 @@ void applyCommon(Qos& qos, TopicKind kind, const DdsConfig& config) {
   qos.durability().kind =
       durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  // Bulk stays keep-last 1 per (owner, room): with 4, queued answers behind the flow controller
-  // made Fast DDS 2.9 deadlock when a peer left (StatefulWriter::matched_reader_remove against
-  // the async sender; fixed upstream after 2.9). An answer can still be replaced by the one for
-  // the same room to another requester before it is sent (docs/BANDWIDTH.md).
   qos.history().depth = kind == TopicKind::kRequest ? 8 : 1;
   const auto instances = static_cast<int32_t>(config.max_instances);
   qos.resource_limits().max_instances = instances;
@@ -60,9 +56,7 @@ fdds::DataReaderQos readerQos(TopicKind kind, const DdsConfig& config) {
   applyCommon(qos, kind, config);
   qos.endpoint().history_memory_policy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  // Addressed topics (requests, bulk geometry) stay unicast: writers filter them per reader.
-  const bool addressed = kind == TopicKind::kRequest || kind == TopicKind::kBulk;
-  if (!config.user_multicast.empty() && !addressed) {
+  if (!config.user_multicast.empty()) {
     // Every reader of the group on the domain's user multicast port: a writer then sends each
     // sample once for all of them instead of once per reader (issue 7, docs/BANDWIDTH.md).
     eprosima::fastrtps::rtps::Locator_t group;

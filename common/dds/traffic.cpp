@@ -16,12 +16,6 @@ std::uint64_t sentBytes(std::uint64_t serialized, std::uint64_t remote_readers, 
   return remote_readers * wireBytes(serialized);
 }
 
-std::uint64_t addressedSentBytes(std::uint64_t serialized, std::uint64_t remote_readers) {
-  if (remote_readers == 0) return 0;
-  const std::uint64_t inline_qos = 4 + (4 + 4 + 4 + 16 * remote_readers) + 4;
-  return wireBytes(serialized) + inline_qos;
-}
-
 TopicTraffic& TrafficCounters::topic(const std::string& name) {
   std::lock_guard<std::mutex> lock(mutex_);
   return topics_[name];

@@ -35,11 +35,6 @@ std::uint64_t wireBytes(std::uint64_t serialized);
 inline constexpr std::uint64_t kInfoDstBytes = 16;
 std::uint64_t sentBytes(std::uint64_t serialized, std::uint64_t remote_readers, bool multicast);
 
-// A writer that filters per reader (addressed topics) sends the sample to the one reader that
-// passes, with an inline PID_CONTENT_FILTER_INFO (a filter bitmap and one 16-byte signature
-// per filtered reader) and PID_SENTINEL, as captured: 68 bytes with three readers.
-std::uint64_t addressedSentBytes(std::uint64_t serialized, std::uint64_t remote_readers);
-
 class TrafficCounters {
  public:
   TopicTraffic& topic(const std::string& name);

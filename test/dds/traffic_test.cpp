@@ -38,12 +38,5 @@ TEST(SentBytes, UnicastPerReaderMulticastOnce) {
   EXPECT_EQ(sentBytes(200, 1, true), sentBytes(200, 7, true));
 }
 
-TEST(AddressedSentBytes, OneCopyWithTheFilterSignatures) {
-  EXPECT_EQ(addressedSentBytes(40, 0), 0u);
-  // Captured on office_4: a 40-byte GeometryRequest, three filtered readers: 272 IP bytes.
-  EXPECT_EQ(addressedSentBytes(40, 3), 272u);
-  EXPECT_EQ(addressedSentBytes(40, 4) - addressedSentBytes(40, 3), 16u);  // one signature more
-}
-
 }  // namespace
 }  // namespace sgraphs::dds

@@ -4,7 +4,7 @@ if(TARGET sgraphs-agent)
                    LIBS nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
   target_include_directories(transport_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(transport_integration_tests sgraphs-agent)
-  sgraphs_add_test(bandwidth_integration_tests SOURCES bandwidth_multicast_test.cpp bandwidth_addressed_test.cpp
+  sgraphs_add_test(bandwidth_integration_tests SOURCES bandwidth_multicast_test.cpp
                    LIBS nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
   target_include_directories(bandwidth_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(bandwidth_integration_tests sgraphs-agent)
