@@ -38,7 +38,7 @@ publish:                 # our vertices go out again only when they changed (pap
   angle_deg: 1.0         # a plane normal turned more than this
   distance_m: 0.02       # a plane offset / room centre moved more than this (m)
   extent_m: 0.10         # an extent changed more than this (m)
-  descriptor_keyframes: 3    # rebuild a room's descriptor after this many new keyframes in it
+  descriptor_keyframes: 10   # rebuild a room's descriptor after this many new keyframes in it
   descriptor_growth: 0.25    # ... and this fraction more keyframes than its last revision had
   descriptor_shift_m: 0.10   # ... or when its centre moved more than this (m)
   room_keyframe_voxel_m: 0.1 # voxel of the room keyframe (union of the room's keyframe clouds)

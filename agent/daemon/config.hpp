@@ -39,7 +39,7 @@ struct PublishSection {
   double angle_deg = 1.0;          // a plane's normal turned by more than this
   double distance_m = 0.02;        // a plane's offset or a room's centre moved by more than this
   double extent_m = 0.10;          // an extent grew or shrank by more than this
-  int descriptor_keyframes = 3;    // a room's descriptor is rebuilt after this many new keyframes
+  int descriptor_keyframes = 10;    // a room's descriptor is rebuilt after this many new keyframes
   double descriptor_growth = 0.25;   // ... and this fraction more than its last revision had
   double descriptor_shift_m = 0.10;  // ... or when its centre moved by more than this
   double room_keyframe_voxel_m = 0.1;  // voxel of the room keyframe (paper §III-B)
