@@ -49,6 +49,11 @@ struct BrokerConfig {
   std::size_t max_geometry_bytes = 512 * 1024;  // larger RoomGeometry samples are rejected
   double geometry_retry_s = 5.0;            // re-request if no answer after this (s)
   int max_geometry_requests = 3;            // per peer room revision
+  // A peer room's geometry is asked for again at a new descriptor revision only when the
+  // revision is this much newer (robot time) than the geometry we hold; else the held one
+  // serves the new revision's candidates (large_floor: the same room was asked for three
+  // times within a second of wall time, one per revision).
+  double geometry_refresh_s = 20.0;
 
   // Match validation (paper §III-C).
   RoomRegistrationConfig registration;

@@ -112,6 +112,12 @@ bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
   PeerRoom& room = peer.rooms[d.room_id];
   room.descriptor = d;
   room.sc = std::move(decoded.descriptor);
+  if (const auto held = peer.geometry.find(d.room_id);
+      held != peer.geometry.end() && d.stamp_s - held->second.descriptor_stamp_s < config_.geometry_refresh_s) {
+    room.source = held->second.source;
+    room.has_geometry = true;
+    ++stats_.geometry_reused;
+  }
   peer.twins_dirty = true;
   peer.hypotheses_changed = true;
   return true;
@@ -146,6 +152,7 @@ bool GraphBroker::onPeerGeometry(const RoomGeometry& g) {
   if (!decoded.ok) return dropSample(decoded.reason);
   room.source = prepareRoomSource(decoded.points_room, config_.registration);
   room.has_geometry = true;
+  peer_it->second.geometry[g.room_id] = HeldGeometry{room.descriptor.stamp_s, room.source};
   ++stats_.geometry_received;
   return true;
 }

@@ -35,6 +35,7 @@ struct BrokerStats {
   std::uint64_t geometry_requests_sent = 0;
   std::uint64_t geometry_received = 0;
   std::uint64_t geometry_served = 0;
+  std::uint64_t geometry_reused = 0;          // new revisions served by geometry we held
   std::uint64_t room_registrations = 0;       // VGICP runs (one per yaw hypothesis)
   std::uint64_t hypotheses = 0;               // room matches that passed validation
   std::uint64_t alignments_published = 0;
@@ -87,6 +88,10 @@ class GraphBroker {
     bool has_geometry = false;
     PreparedCloud source;
   };
+  struct HeldGeometry {
+    double descriptor_stamp_s = 0.0;  // robot time of the revision it was asked for
+    PreparedCloud source;
+  };
   struct Candidate {
     ScanContextMatch match;
     bool validated = false;
@@ -100,6 +105,7 @@ class GraphBroker {
     std::set<RoomId> twins;  // its rooms that look like another of its rooms
     bool twins_dirty = false;
     std::optional<Alignment> alignment;
+    std::map<RoomId, HeldGeometry> geometry;  // latest geometry per room, across revisions
   };
 
   // The steps of one round, in the paper's order.

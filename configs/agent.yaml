@@ -71,6 +71,7 @@ broker:                  # the Graph Broker (broker/broker_config.hpp)
   max_fitness: 0.5       # VGICP fitness d_t
   min_inlier_ratio: 0.85
   geometry_voxel_m: 0.2  # voxel of the room geometry sent to a peer that asks (m)
+  geometry_refresh_s: 20.0   # ask again for a peer room's geometry only when its revision is this much newer (robot s)
   max_geometry_bytes: 524288   # larger RoomGeometry samples from peers are rejected
   consistency_translation_m: 0.3
   consistency_rotation_deg: 3.0

@@ -110,6 +110,7 @@ std::map<std::string, Setter> keyTable(AgentConfig& c) {
       {"broker.max_fitness", bind(&c.broker.max_fitness)},
       {"broker.min_inlier_ratio", bind(&c.broker.min_inlier_ratio)},
       {"broker.geometry_voxel_m", bind(&c.broker.geometry_voxel_m)},
+      {"broker.geometry_refresh_s", bind(&c.broker.geometry_refresh_s)},
       {"broker.max_geometry_bytes", bind(&c.broker.max_geometry_bytes)},
       {"broker.consistency_translation_m", bind(&c.broker.consistency_translation_m)},
       {"broker.consistency_rotation_deg", bind(&c.broker.consistency_rotation_deg)},

@@ -283,6 +283,7 @@ void Daemon::writeOutputs() const {
                        {"geometry_requests_sent", broker.stats().geometry_requests_sent},
                        {"geometry_received", broker.stats().geometry_received},
                        {"geometry_served", broker.stats().geometry_served},
+                       {"geometry_reused", broker.stats().geometry_reused},
                        {"room_registrations", broker.stats().room_registrations},
                        {"alignments_published", broker.stats().alignments_published},
                        {"rejected_candidates", broker.rejected().size()}};

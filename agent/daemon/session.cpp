@@ -111,6 +111,7 @@ void Session::updateRoomDescriptors() {
     broker::OwnRoom own;
     own.room_id = room.id;
     own.revision = state.revision + 1;
+    own.stamp_s = robot_time_s_;
     own.T_map_room = room.T_map_room();
     own.points_room = buildRoomKeyframe(scans, own.T_map_room, {config_.publish.room_keyframe_voxel_m, std::nullopt});
     own.kind = room.kind == slam::RoomKind::kFourWall ? broker::RoomKind::kFourWall

@@ -232,9 +232,11 @@ TEST(GraphBroker, ANewPeerRevisionIsRequestedAndValidatedAgain) {
   EXPECT_EQ(test::exchange(s.a, s.b, 1.0), 1);
   ASSERT_TRUE(s.a.alignment("b").has_value());
 
-  // b's room changes (a new revision, centre re-estimated): a asks again, once.
+  // b's room changes (a new revision, centre re-estimated, later than broker.geometry_refresh_s):
+  // a asks again, once.
   broker::OwnRoom revised = test::ownRoomFor(room, s.T_world_b, 11, Vector3(-0.03, 0.02, 0.0));
   revised.revision = 2;
+  revised.stamp_s = s.a.config().geometry_refresh_s + 1.0;
   s.b.setOwnRoom(revised);
   auto stale = *s.b.ownDescriptor(11);
   stale.revision = 1;
@@ -243,6 +245,29 @@ TEST(GraphBroker, ANewPeerRevisionIsRequestedAndValidatedAgain) {
   EXPECT_EQ(s.a.counters().at("descriptor_stale"), 1u);
   EXPECT_EQ(test::exchange(s.a, s.b, 2.0), 1);
   EXPECT_EQ(s.a.stats().geometry_received, 2u);
+  const auto a_b = s.a.alignment("b");
+  ASSERT_TRUE(a_b.has_value());
+  EXPECT_LT(test::translationError(a_b->T_self_peer, s.T_a_b()), 0.05);
+}
+
+// A revision soon after the geometry we hold is validated on that geometry: no new request.
+TEST(GraphBroker, ARevisionSoonAfterIsServedByTheHeldGeometry) {
+  TwoAgents s(1);
+  const auto room = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
+  s.a.setOwnRoom(test::ownRoomFor(room, s.T_world_a, 1, Vector3::Zero()));
+  s.b.setOwnRoom(test::ownRoomFor(room, s.T_world_b, 11, Vector3(0.02, 0.0, 0.0)));
+  s.a.onPeerDescriptor(*s.b.ownDescriptor(11));
+  EXPECT_EQ(test::exchange(s.a, s.b, 1.0), 1);
+  ASSERT_TRUE(s.a.alignment("b").has_value());
+
+  broker::OwnRoom revised = test::ownRoomFor(room, s.T_world_b, 11, Vector3(-0.03, 0.02, 0.0));
+  revised.revision = 2;
+  revised.stamp_s = 0.5 * s.a.config().geometry_refresh_s;
+  s.b.setOwnRoom(revised);
+  EXPECT_TRUE(s.a.onPeerDescriptor(*s.b.ownDescriptor(11)));
+  EXPECT_EQ(test::exchange(s.a, s.b, 2.0), 0) << "no geometry request for the new revision";
+  EXPECT_EQ(s.a.stats().geometry_received, 1u);
+  EXPECT_EQ(s.a.stats().geometry_reused, 1u);
   const auto a_b = s.a.alignment("b");
   ASSERT_TRUE(a_b.has_value());
   EXPECT_LT(test::translationError(a_b->T_self_peer, s.T_a_b()), 0.05);
