@@ -54,6 +54,10 @@ struct BrokerConfig {
   // serves the new revision's candidates (large_floor: the same room was asked for three
   // times within a second of wall time, one per revision).
   double geometry_refresh_s = 20.0;
+  // Every reader gets every answer (DDS sends it to all matched readers, or once to the group),
+  // so one answer per room revision serves every peer that asks within this window (s of the
+  // owner's clock), and geometry a peer asked for is kept by every agent that hears it.
+  double geometry_share_s = 2.0;
 
   // Match validation (paper §III-C).
   RoomRegistrationConfig registration;

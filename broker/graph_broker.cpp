@@ -145,25 +145,31 @@ bool GraphBroker::onPeerGeometry(const RoomGeometry& g) {
   const auto room_it = peer_it->second.rooms.find(g.room_id);
   if (room_it == peer_it->second.rooms.end()) return dropSample("geometry_unknown_room");
   PeerRoom& room = room_it->second;
-  if (room.requests_sent == 0) return dropSample("geometry_unsolicited");
   if (g.revision < room.descriptor.revision) return dropSample("geometry_stale");
-  if (room.has_geometry) return true;  // answer to a retried request
+  if (room.has_geometry) return true;  // answer to a retried request, or held already
   RoomCloudDecode decoded = decodeRoomCloud(g.geometry, config_.max_geometry_bytes);
   if (!decoded.ok) return dropSample(decoded.reason);
   room.source = prepareRoomSource(decoded.points_room, config_.registration);
   room.has_geometry = true;
   peer_it->second.geometry[g.room_id] = HeldGeometry{room.descriptor.stamp_s, room.source};
-  ++stats_.geometry_received;
+  ++(room.requests_sent > 0 ? stats_.geometry_received : stats_.geometry_overheard);
   return true;
 }
 
-std::optional<RoomGeometry> GraphBroker::onGeometryRequest(const GeometryRequest& request) {
+std::optional<RoomGeometry> GraphBroker::onGeometryRequest(const GeometryRequest& request, double now_s) {
   if (request.owner != config_.self_agent) return std::nullopt;  // for another agent
   std::optional<RoomGeometry> answer = geometryFor(request.room_id);
   if (!answer) {
     dropSample("request_unknown_room");
     return std::nullopt;
   }
+  const auto served = served_.find(request.room_id);
+  if (served != served_.end() && served->second.first == answer->revision &&
+      now_s - served->second.second < config_.geometry_share_s) {
+    ++stats_.geometry_shared;
+    return std::nullopt;
+  }
+  served_[request.room_id] = {answer->revision, now_s};
   ++stats_.geometry_served;
   return answer;
 }

@@ -36,6 +36,8 @@ struct BrokerStats {
   std::uint64_t geometry_received = 0;
   std::uint64_t geometry_served = 0;
   std::uint64_t geometry_reused = 0;          // new revisions served by geometry we held
+  std::uint64_t geometry_overheard = 0;       // answers to another agent's request, kept
+  std::uint64_t geometry_shared = 0;          // requests served by an answer already sent
   std::uint64_t room_registrations = 0;       // VGICP runs (one per yaw hypothesis)
   std::uint64_t hypotheses = 0;               // room matches that passed validation
   std::uint64_t alignments_published = 0;
@@ -55,8 +57,10 @@ class GraphBroker {
   // Peers' samples. False when the sample was rejected (see counters()).
   bool onPeerDescriptor(const PeerRoomDescriptor& descriptor);
   bool onPeerGeometry(const RoomGeometry& geometry);
-  // A peer asks for one of our rooms: the answer to send, if the request is for us.
-  std::optional<RoomGeometry> onGeometryRequest(const GeometryRequest& request);
+  // A peer asks for one of our rooms at now_s (a clock that runs, seconds): the answer to
+  // send, if the request is for us and no answer for that revision went out within
+  // geometry_share_s (that one serves it).
+  std::optional<RoomGeometry> onGeometryRequest(const GeometryRequest& request, double now_s);
 
   // One matching round at robot time now_s.
   BrokerOutput step(double now_s);
@@ -128,6 +132,7 @@ class GraphBroker {
 
   BrokerConfig config_;
   std::map<RoomId, OwnEntry> own_;
+  std::map<RoomId, std::pair<std::uint32_t, double>> served_;  // our room -> (revision, when)
   RingKeyIndex own_index_;
   std::vector<RoomId> own_index_ids_;
   bool own_index_dirty_ = false;

@@ -284,6 +284,8 @@ void Daemon::writeOutputs() const {
                        {"geometry_received", broker.stats().geometry_received},
                        {"geometry_served", broker.stats().geometry_served},
                        {"geometry_reused", broker.stats().geometry_reused},
+                       {"geometry_overheard", broker.stats().geometry_overheard},
+                       {"geometry_shared", broker.stats().geometry_shared},
                        {"room_registrations", broker.stats().room_registrations},
                        {"alignments_published", broker.stats().alignments_published},
                        {"rejected_candidates", broker.rejected().size()}};

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -430,7 +431,8 @@ void Session::onAlignment(const msg::Alignment& s) {
 }
 
 void Session::onGeometryRequest(const msg::GeometryRequest& s) {
-  if (const auto answer = broker_.onGeometryRequest(wire::fromMsg(s))) {
+  const double now_s = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  if (const auto answer = broker_.onGeometryRequest(wire::fromMsg(s), now_s)) {
     transport_.publish(wire::toMsg(*answer, s.requester().to_string(), robot_time_s_));
   }
 }

@@ -104,7 +104,7 @@ void BM_FullAlignmentExchange(benchmark::State& state) {
     for (const auto& r : rooms().b.rooms) a.onPeerDescriptor(*b.ownDescriptor(r.room.room_id));
     const broker::BrokerOutput first = a.step(0.0);
     for (const auto& request : first.geometry_requests) {
-      a.onPeerGeometry(*b.onGeometryRequest(request));
+      a.onPeerGeometry(*b.geometryFor(request.room_id));
     }
     const broker::BrokerOutput second = a.step(1.0);
     if (second.alignments.empty()) state.SkipWithError("no alignment");

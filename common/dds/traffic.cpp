@@ -12,7 +12,9 @@ std::uint64_t wireBytes(std::uint64_t serialized) {
 
 std::uint64_t sentBytes(std::uint64_t serialized, std::uint64_t remote_readers, bool multicast) {
   if (remote_readers == 0) return 0;
-  if (multicast) return wireBytes(serialized) - kInfoDstBytes;
+  // A group datagram has no INFO_DST; with one matched reader the capture shows the datagram
+  // addressed to it (construction_site, two agents: 16 B more per sample than the group rule).
+  if (multicast && remote_readers > 1) return wireBytes(serialized) - kInfoDstBytes;
   return remote_readers * wireBytes(serialized);
 }
 

@@ -30,8 +30,9 @@ inline constexpr std::uint64_t kFragmentBytes = 64000;
 std::uint64_t wireBytes(std::uint64_t serialized);
 
 // What one write costs the sender: a copy per matched remote reader when user data is unicast;
-// one datagram for all of them when the readers listen on a multicast group (dds.user_multicast,
-// captured: Fast DDS then sends only to the group, without the 16-byte INFO_DST).
+// one datagram for all of them when two or more readers listen on a multicast group
+// (dds.user_multicast, captured: Fast DDS then sends only to the group, without the 16-byte
+// INFO_DST); a single reader still gets a datagram addressed to it.
 inline constexpr std::uint64_t kInfoDstBytes = 16;
 std::uint64_t sentBytes(std::uint64_t serialized, std::uint64_t remote_readers, bool multicast);
 

@@ -56,7 +56,7 @@ inline int exchange(broker::GraphBroker& a, broker::GraphBroker& b, double now_s
           ++requests;
           if (requested_by_a) requested_by_a->push_back(request.room_id);
         }
-        if (auto answer = other.onGeometryRequest(request)) self.onPeerGeometry(*answer);
+        if (auto answer = other.onGeometryRequest(request, now_s)) self.onPeerGeometry(*answer);
       }
     }
     if (!busy) break;

@@ -194,15 +194,13 @@ TEST(GraphBroker, BadSamplesAreRejectedAndCounted) {
   EXPECT_EQ(s.a.counters().at("descriptor_own_agent"), 1u);
   EXPECT_EQ(s.a.stats().descriptors_received, 0u);
 
-  // Geometry nobody asked for, then geometry over the bound for a requested room.
+  // Geometry of a room we know nothing of, then geometry over the bound.
   EXPECT_FALSE(s.a.onPeerGeometry(*s.b.geometryFor(11)));
   EXPECT_EQ(s.a.counters().at("geometry_unknown_room"), 1u);
   ASSERT_TRUE(s.a.onPeerDescriptor(good));
-  EXPECT_FALSE(s.a.onPeerGeometry(*s.b.geometryFor(11)));
-  EXPECT_EQ(s.a.counters().at("geometry_unsolicited"), 1u);
   const broker::BrokerOutput out = s.a.step(1.0);
   ASSERT_EQ(out.geometry_requests.size(), 1u);
-  auto huge = *s.b.onGeometryRequest(out.geometry_requests[0]);
+  auto huge = *s.b.onGeometryRequest(out.geometry_requests[0], 1.0);
   huge.geometry.xyz.resize(s.a.config().max_geometry_bytes, 0);
   EXPECT_FALSE(s.a.onPeerGeometry(huge));
   EXPECT_EQ(s.a.counters().at("geometry_too_large"), 1u);
@@ -218,9 +216,33 @@ TEST(GraphBroker, BadSamplesAreRejectedAndCounted) {
   EXPECT_TRUE(s.a.alignment("b").has_value());
 
   // Requests for rooms we do not have are counted, requests for others ignored.
-  EXPECT_FALSE(s.a.onGeometryRequest({"b", "a", 99, 1}).has_value());
+  EXPECT_FALSE(s.a.onGeometryRequest({"b", "a", 99, 1}, 3.0).has_value());
   EXPECT_EQ(s.a.counters().at("request_unknown_room"), 1u);
-  EXPECT_FALSE(s.a.onGeometryRequest({"b", "c", 1, 1}).has_value());
+  EXPECT_FALSE(s.a.onGeometryRequest({"b", "c", 1, 1}, 3.0).has_value());
+}
+
+// One answer per room revision serves every peer that asks within geometry_share_s, and an
+// agent that hears an answer to another's request keeps it: it need not ask.
+TEST(GraphBroker, OneAnswerServesEveryAskerAndOverhearersKeepIt) {
+  TwoAgents s(1);
+  const auto room = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
+  s.a.setOwnRoom(test::ownRoomFor(room, s.T_world_a, 1, Vector3::Zero()));
+  s.b.setOwnRoom(test::ownRoomFor(room, s.T_world_b, 11, Vector3(0.02, 0.0, 0.0)));
+  const double share = s.b.config().geometry_share_s;
+  ASSERT_TRUE(s.b.onGeometryRequest({"a", "b", 11, 1}, 10.0).has_value());
+  EXPECT_FALSE(s.b.onGeometryRequest({"c", "b", 11, 1}, 10.0 + 0.5 * share).has_value());
+  EXPECT_EQ(s.b.stats().geometry_shared, 1u);
+  EXPECT_TRUE(s.b.onGeometryRequest({"c", "b", 11, 1}, 10.0 + 1.5 * share).has_value());
+
+  // a never asked: the answer to c's request reaches it all the same and is kept.
+  ASSERT_TRUE(s.a.onPeerDescriptor(*s.b.ownDescriptor(11)));
+  EXPECT_TRUE(s.a.onPeerGeometry(*s.b.geometryFor(11)));
+  EXPECT_EQ(s.a.stats().geometry_overheard, 1u);
+  EXPECT_TRUE(s.a.step(1.0).geometry_requests.empty());
+  s.a.step(2.0);
+  const auto a_b = s.a.alignment("b");
+  ASSERT_TRUE(a_b.has_value());
+  EXPECT_LT(test::translationError(a_b->T_self_peer, s.T_a_b()), 0.05);
 }
 
 TEST(GraphBroker, ANewPeerRevisionIsRequestedAndValidatedAgain) {

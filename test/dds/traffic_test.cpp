@@ -35,7 +35,8 @@ TEST(SentBytes, UnicastPerReaderMulticastOnce) {
   EXPECT_EQ(sentBytes(200, 0, true), 0u);  // nobody listening: nothing sent
   EXPECT_EQ(sentBytes(200, 3, false), 3 * 364u);
   EXPECT_EQ(sentBytes(200, 3, true), 348u);  // captured: the group datagram has no INFO_DST
-  EXPECT_EQ(sentBytes(200, 1, true), sentBytes(200, 7, true));
+  EXPECT_EQ(sentBytes(200, 2, true), sentBytes(200, 7, true));
+  EXPECT_EQ(sentBytes(200, 1, true), 364u);  // captured: one reader, addressed to it (INFO_DST)
 }
 
 }  // namespace

@@ -50,9 +50,10 @@ TEST(BandwidthMulticast, EveryoneGetsEverythingAndEachSampleIsCountedOnce) {
         status["bytes_sent"].get<double>() / status["samples_sent"].get<double>();
     const double received_per_sample =
         status["bytes_received"].get<double>() / status["samples_received"].get<double>();
-    // One group datagram per sample for both readers (unicast would charge two): the size of
-    // one received copy less INFO_DST (16 B); samples written before matching lower it.
-    EXPECT_LE(sent_per_sample, received_per_sample - 16.0 + 1.0) << agent->name();
+    // One group datagram per sample for both readers (unicast would charge two, ~2x a received
+    // copy): at most one received copy (a group datagram lacks INFO_DST, 16 B; a sample
+    // written while one reader was matched is addressed to it and has it; before matching, 0).
+    EXPECT_LE(sent_per_sample, received_per_sample + 1.0) << agent->name();
     EXPECT_GT(sent_per_sample, 0.6 * received_per_sample) << agent->name();
   }
   for (auto& agent : agents) EXPECT_EQ(agent->stop(), 0) << agent->name();
