@@ -221,6 +221,27 @@ TEST(GraphBroker, BadSamplesAreRejectedAndCounted) {
   EXPECT_FALSE(s.a.onGeometryRequest({"b", "c", 1, 1}, 3.0).has_value());
 }
 
+// a aligns with b on one shared room; then b's room changes (revision 2, centre re-estimated)
+// at robot time revision_stamp_s.
+void alignThenRevise(TwoAgents& s, double revision_stamp_s) {
+  const auto room = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
+  s.a.setOwnRoom(test::ownRoomFor(room, s.T_world_a, 1, Vector3::Zero()));
+  s.b.setOwnRoom(test::ownRoomFor(room, s.T_world_b, 11, Vector3(0.02, 0.0, 0.0)));
+  s.a.onPeerDescriptor(*s.b.ownDescriptor(11));
+  EXPECT_EQ(test::exchange(s.a, s.b, 1.0), 1);
+  ASSERT_TRUE(s.a.alignment("b").has_value());
+  broker::OwnRoom revised = test::ownRoomFor(room, s.T_world_b, 11, Vector3(-0.03, 0.02, 0.0));
+  revised.revision = 2;
+  revised.stamp_s = revision_stamp_s;
+  s.b.setOwnRoom(revised);
+}
+
+void expectAlignedWithB(const TwoAgents& s) {
+  const auto a_b = s.a.alignment("b");
+  ASSERT_TRUE(a_b.has_value());
+  EXPECT_LT(test::translationError(a_b->T_self_peer, s.T_a_b()), 0.05);
+}
+
 // One answer per room revision serves every peer that asks within geometry_share_s, and an
 // agent that hears an answer to another's request keeps it: it need not ask.
 TEST(GraphBroker, OneAnswerServesEveryAskerAndOverhearersKeepIt) {
@@ -240,26 +261,13 @@ TEST(GraphBroker, OneAnswerServesEveryAskerAndOverhearersKeepIt) {
   EXPECT_EQ(s.a.stats().geometry_overheard, 1u);
   EXPECT_TRUE(s.a.step(1.0).geometry_requests.empty());
   s.a.step(2.0);
-  const auto a_b = s.a.alignment("b");
-  ASSERT_TRUE(a_b.has_value());
-  EXPECT_LT(test::translationError(a_b->T_self_peer, s.T_a_b()), 0.05);
+  expectAlignedWithB(s);
 }
 
+// A revision later than broker.geometry_refresh_s: a asks again, once.
 TEST(GraphBroker, ANewPeerRevisionIsRequestedAndValidatedAgain) {
   TwoAgents s(1);
-  const auto room = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
-  s.a.setOwnRoom(test::ownRoomFor(room, s.T_world_a, 1, Vector3::Zero()));
-  s.b.setOwnRoom(test::ownRoomFor(room, s.T_world_b, 11, Vector3(0.02, 0.0, 0.0)));
-  s.a.onPeerDescriptor(*s.b.ownDescriptor(11));
-  EXPECT_EQ(test::exchange(s.a, s.b, 1.0), 1);
-  ASSERT_TRUE(s.a.alignment("b").has_value());
-
-  // b's room changes (a new revision, centre re-estimated, later than broker.geometry_refresh_s):
-  // a asks again, once.
-  broker::OwnRoom revised = test::ownRoomFor(room, s.T_world_b, 11, Vector3(-0.03, 0.02, 0.0));
-  revised.revision = 2;
-  revised.stamp_s = s.a.config().geometry_refresh_s + 1.0;
-  s.b.setOwnRoom(revised);
+  alignThenRevise(s, s.a.config().geometry_refresh_s + 1.0);
   auto stale = *s.b.ownDescriptor(11);
   stale.revision = 1;
   EXPECT_TRUE(s.a.onPeerDescriptor(*s.b.ownDescriptor(11)));
@@ -267,32 +275,18 @@ TEST(GraphBroker, ANewPeerRevisionIsRequestedAndValidatedAgain) {
   EXPECT_EQ(s.a.counters().at("descriptor_stale"), 1u);
   EXPECT_EQ(test::exchange(s.a, s.b, 2.0), 1);
   EXPECT_EQ(s.a.stats().geometry_received, 2u);
-  const auto a_b = s.a.alignment("b");
-  ASSERT_TRUE(a_b.has_value());
-  EXPECT_LT(test::translationError(a_b->T_self_peer, s.T_a_b()), 0.05);
+  expectAlignedWithB(s);
 }
 
 // A revision soon after the geometry we hold is validated on that geometry: no new request.
 TEST(GraphBroker, ARevisionSoonAfterIsServedByTheHeldGeometry) {
   TwoAgents s(1);
-  const auto room = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
-  s.a.setOwnRoom(test::ownRoomFor(room, s.T_world_a, 1, Vector3::Zero()));
-  s.b.setOwnRoom(test::ownRoomFor(room, s.T_world_b, 11, Vector3(0.02, 0.0, 0.0)));
-  s.a.onPeerDescriptor(*s.b.ownDescriptor(11));
-  EXPECT_EQ(test::exchange(s.a, s.b, 1.0), 1);
-  ASSERT_TRUE(s.a.alignment("b").has_value());
-
-  broker::OwnRoom revised = test::ownRoomFor(room, s.T_world_b, 11, Vector3(-0.03, 0.02, 0.0));
-  revised.revision = 2;
-  revised.stamp_s = 0.5 * s.a.config().geometry_refresh_s;
-  s.b.setOwnRoom(revised);
+  alignThenRevise(s, 0.5 * s.a.config().geometry_refresh_s);
   EXPECT_TRUE(s.a.onPeerDescriptor(*s.b.ownDescriptor(11)));
   EXPECT_EQ(test::exchange(s.a, s.b, 2.0), 0) << "no geometry request for the new revision";
   EXPECT_EQ(s.a.stats().geometry_received, 1u);
   EXPECT_EQ(s.a.stats().geometry_reused, 1u);
-  const auto a_b = s.a.alignment("b");
-  ASSERT_TRUE(a_b.has_value());
-  EXPECT_LT(test::translationError(a_b->T_self_peer, s.T_a_b()), 0.05);
+  expectAlignedWithB(s);
 }
 
 TEST(GraphBroker, GeometryRequestsAreRetriedThenGivenUp) {
