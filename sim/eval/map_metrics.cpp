@@ -73,6 +73,7 @@ RoomMetrics evaluateRooms(const sim::GroundTruth& gt, const sim::GtRobot& robot,
     return e.norm();
   };
   std::vector<char> gt_in_map(gt.rooms.size(), 0), gt_taken(gt.rooms.size(), 0);
+  std::vector<double> closest(gt.rooms.size(), std::numeric_limits<double>::infinity());
   std::vector<std::pair<double, std::pair<int, size_t>>> candidates;  // (error, (room, gt))
   for (size_t r = 0; r < map.rooms.size(); ++r) {
     const MapRoom& room = map.rooms[r];
@@ -83,6 +84,7 @@ RoomMetrics evaluateRooms(const sim::GroundTruth& gt, const sim::GtRobot& robot,
     for (size_t g = 0; g < gt.rooms.size(); ++g) {
       if (!inside(gt.rooms[g], centre_world)) continue;
       gt_in_map[g] = 1;
+      closest[g] = std::min(closest[g], centreError(gt.rooms[g], centre_world));
       const bool visited = std::find(robot.rooms_visited.begin(), robot.rooms_visited.end(),
                                      gt.rooms[g].name) != robot.rooms_visited.end();
       // Own detections may match any true room (a corridor walked along is not a phantom even
@@ -107,6 +109,9 @@ RoomMetrics evaluateRooms(const sim::GroundTruth& gt, const sim::GtRobot& robot,
   }
   m.own_matched = static_cast<int>(m.matches.size());
   m.rooms_in_map = static_cast<int>(std::count(gt_in_map.begin(), gt_in_map.end(), 1));
+  for (size_t g = 0; g < gt.rooms.size(); ++g) {
+    if (gt_in_map[g]) m.rooms_in_map_centre_error_max_m = std::max(m.rooms_in_map_centre_error_max_m, closest[g]);
+  }
   if (!m.matches.empty()) m.room_centre_error_m /= static_cast<double>(m.matches.size());
   m.rooms_precision = m.own_detections > 0 ? double(m.own_matched) / m.own_detections : 0.0;
   m.rooms_recall = m.rooms_visited > 0 ? double(m.own_matched_visited) / m.rooms_visited : 0.0;

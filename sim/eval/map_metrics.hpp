@@ -54,6 +54,9 @@ struct RoomMetrics {
   double rooms_recall = 0.0;
   double room_centre_error_m = 0.0;  // mean over own matches
   double room_centre_error_max_m = 0.0;
+  // Every ground-truth room in the map, own or imported: the centre error of its closest room
+  // (a corridor: across its axis), the largest over the rooms in the map.
+  double rooms_in_map_centre_error_max_m = 0.0;
   std::vector<RoomMatch> matches;
 };
 

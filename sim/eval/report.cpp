@@ -50,6 +50,7 @@ nlohmann::json agentReport(const AgentEvaluation& e) {
           {"rooms_recall", e.rooms.rooms_recall},
           {"room_centre_error_m", e.rooms.room_centre_error_m},
           {"room_centre_error_max_m", e.rooms.room_centre_error_max_m},
+          {"rooms_in_map_centre_error_max_m", e.rooms.rooms_in_map_centre_error_max_m},
           {"room_matches", matches},
           {"wall_planes", e.walls.planes},
           {"wall_planes_matched", e.walls.matched},

@@ -57,6 +57,7 @@ TEST(Demo, TwoRobotsAlignAndCompleteTheMapFasterThanOne) {
     ASSERT_TRUE(agent["alignment_error_m"].contains(peer)) << name << " never aligned";
     EXPECT_EQ(agent["rooms_in_map"], agent["rooms_gt"]) << name << ": every room, own or imported";
     EXPECT_LE(agent["room_centre_error_m"].get<double>(), 0.15) << name;
+    EXPECT_LE(agent["rooms_in_map_centre_error_max_m"].get<double>(), 0.15) << name << ": own or imported";
     ASSERT_FALSE(agent["time_to_complete_map_s"].is_null()) << name;
     two_complete = std::max(two_complete, agent["time_to_complete_map_s"].get<double>());
   }
@@ -81,6 +82,7 @@ TEST(Demo, FourAgentsOnOffice4) {
   std::map<std::string, std::set<std::string>> linked;
   for (const auto& [name, agent] : report["agents"].items()) {
     EXPECT_EQ(agent["rooms_in_map"], agent["rooms_gt"]) << name;
+    EXPECT_LE(agent["rooms_in_map_centre_error_max_m"].get<double>(), 0.15) << name << ": own or imported";
     linked[name].insert(name);
     for (const auto& [peer, e] : agent["alignment_error_m"].items()) linked[name].insert(peer);
   }
