@@ -23,6 +23,11 @@ def quat_to_matrix(x, y, z, qx, qy, qz, qw):
     return [r[0] + [x], r[1] + [y], r[2] + [z], [0, 0, 0, 1]]
 
 
+def pose_matrix(p):
+    """A pose as the agents write it ({x, y, z, qx, qy, qz, qw}) as a 4x4 matrix."""
+    return quat_to_matrix(*(p[k] for k in ("x", "y", "z", "qx", "qy", "qz", "qw")))
+
+
 def mul(a, b):
     return [[sum(a[i][k] * b[k][j] for k in range(4)) for j in range(4)] for i in range(4)]
 
@@ -103,8 +108,7 @@ def main():
         for peer, a in alignments.items():
             if peer not in t_world:
                 continue
-            q = a["T_self_peer"]
-            est = quat_to_matrix(q["x"], q["y"], q["z"], q["qx"], q["qy"], q["qz"], q["qw"])
+            est = pose_matrix(a["T_self_peer"])
             true = mul(inv(t_world[name]), t_world[peer])
             errors_m[peer], errors_deg[peer] = error(true, est)
             found.append(a["time_found_s"])
@@ -134,9 +138,8 @@ def add_consistency(run, report):
             theirs = load(run / peer / "alignments.json", {}).get(name)
             if theirs is None:
                 continue
-            t_ab = quat_to_matrix(*(a["T_self_peer"][k] for k in ("x", "y", "z", "qx", "qy", "qz", "qw")))
-            t_ba = quat_to_matrix(*(theirs["T_self_peer"][k] for k in ("x", "y", "z", "qx", "qy", "qz", "qw")))
-            cons_m[peer], cons_deg[peer] = error(inv(t_ab), t_ba)
+            cons_m[peer], cons_deg[peer] = error(inv(pose_matrix(a["T_self_peer"])),
+                                                 pose_matrix(theirs["T_self_peer"]))
         entry["alignment_consistency_m"] = cons_m
         entry["alignment_consistency_deg"] = cons_deg
 
@@ -173,8 +176,7 @@ def draw_merged(run, robots, report):
     base_alignments = load(run / base / "alignments.json", {})
     frames = {base: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}
     for peer, a in base_alignments.items():
-        q = a["T_self_peer"]
-        frames[peer] = quat_to_matrix(q["x"], q["y"], q["z"], q["qx"], q["qy"], q["qz"], q["qw"])
+        frames[peer] = pose_matrix(a["T_self_peer"])
     shapes = []
     for i, name in enumerate(robots):
         if name not in frames:

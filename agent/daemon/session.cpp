@@ -49,14 +49,6 @@ nlohmann::json poseJson(const Isometry3& T) {
   return {{"x", t.x()}, {"y", t.y()}, {"z", t.z()}, {"qx", q.x()}, {"qy", q.y()}, {"qz", q.z()}, {"qw", q.w()}};
 }
 
-std::vector<slam::PlaneLandmark> ownPlanes(const std::vector<slam::PlaneLandmark>& planes, const std::string& self) {
-  std::vector<slam::PlaneLandmark> own;
-  for (const auto& plane : planes) {
-    if (plane.active() && (plane.source_agent.empty() || plane.source_agent == self)) own.push_back(plane);
-  }
-  return own;
-}
-
 }  // namespace
 
 Session::Session(const AgentConfig& config, Transport& transport)
@@ -95,7 +87,7 @@ void Session::step() {
 void Session::updateRoomDescriptors() {
   const auto& keyframes = sgraph_->keyframes();
   for (const auto& room : sgraph_->rooms()) {
-    if (room.source_agent != "" && room.source_agent != config_.agent.name) continue;
+    if (!ours(room.source_agent)) continue;
     auto& state = descriptors_[room.id];
     // Rebuilt as the room grows: after N more keyframes and at least descriptor_growth more.
     const auto growth = static_cast<std::size_t>(config_.publish.descriptor_growth * static_cast<double>(state.keyframes));
@@ -131,7 +123,7 @@ void Session::updateRoomDescriptors() {
 void Session::publishMap() {
   const auto& tol = config_.publish;
   for (const auto& plane : sgraph_->planes()) {
-    if (!plane.active() || (!plane.source_agent.empty() && plane.source_agent != config_.agent.name)) continue;
+    if (!plane.active() || !ours(plane.source_agent)) continue;
     const auto sent = published_planes_.find(plane.id);
     if (sent != published_planes_.end() && !planeChanged(plane, sent->second, tol)) continue;
     if (transport_.publish(wire::toMsg(plane, config_.agent.name, robot_time_s_))) {
@@ -139,7 +131,7 @@ void Session::publishMap() {
     }
   }
   for (const auto& room : sgraph_->rooms()) {
-    if (!room.source_agent.empty() && room.source_agent != config_.agent.name) continue;
+    if (!ours(room.source_agent)) continue;
     const auto sent = published_rooms_.find(room.id);
     if (sent != published_rooms_.end() && !roomChanged(room, sent->second, tol)) continue;
     if (transport_.publish(wire::toMsg(room, config_.agent.name, robot_time_s_))) {
@@ -181,12 +173,24 @@ void Session::finish() {
   writeOutputs();
 }
 
+bool Session::ours(const std::string& source_agent) const {
+  return source_agent.empty() || source_agent == config_.agent.name;
+}
+
 std::vector<slam::Room> Session::ownRooms() const {
   std::vector<slam::Room> rooms;
   for (const auto& room : sgraph_->rooms()) {
-    if (room.source_agent.empty() || room.source_agent == config_.agent.name) rooms.push_back(room);
+    if (ours(room.source_agent)) rooms.push_back(room);
   }
   return rooms;
+}
+
+std::vector<slam::PlaneLandmark> Session::ownPlanes() const {
+  std::vector<slam::PlaneLandmark> planes;
+  for (const auto& plane : sgraph_->planes()) {
+    if (plane.active() && ours(plane.source_agent)) planes.push_back(plane);
+  }
+  return planes;
 }
 
 slam::PeerMapLayer Session::peerLayer(const std::string& peer) const {
@@ -204,7 +208,7 @@ void Session::updateAlignments(double now_s) {
   const std::string& self = config_.agent.name;
   const auto& fusion = config_.fusion.refine;
   const auto rooms = ownRooms();
-  const auto planes = ownPlanes(sgraph_->planes(), self);
+  const auto planes = ownPlanes();
   // Priors: the broker's VGICP estimate where it found one, else what the graph gives (a
   // peer's estimate of us, or a chain through others).
   std::map<std::string, std::pair<PoseEstimate, bool>> priors;  // peer -> (prior, from broker)
@@ -282,7 +286,7 @@ void Session::publishOwnEstimate(const std::string& peer, const slam::RefinedAli
 
 void Session::importPeerVertices() {
   const auto rooms = ownRooms();
-  const auto planes = ownPlanes(sgraph_->planes(), config_.agent.name);
+  const auto planes = ownPlanes();
   const double gate = config_.fusion.refine.room_distance_m;
   for (auto& [peer, link] : links_) {
     const Isometry3& T_self_peer = link.chain.T_self_target.T;
@@ -296,8 +300,7 @@ void Session::importPeerVertices() {
     for (const auto& [local, theirs] : link.associations.rooms) room_of[theirs] = local;
     for (const auto& [local, theirs] : link.associations.planes) plane_of[theirs] = local;
     for (slam::Room room : layer.rooms) {
-      room.centre_map = T_self_peer * room.centre_map;  // eq. 4 (room axes stay the map's)
-      room.axis_map = T_self_peer.linear() * room.axis_map;
+      room = slam::transformedRoom(T_self_peer, room);  // eq. 4
       const std::pair<std::string, std::uint64_t> key{peer, static_cast<std::uint64_t>(room.id)};
       const auto own = room_of.find(room.id);
       const int local = own != room_of.end() ? own->second : -1;
@@ -328,13 +331,7 @@ void Session::importPeerVertices() {
     }
     for (const auto& plane : layer.planes) {
       if (plane_of.count(plane.id)) continue;  // the same wall is already ours
-      slam::PlaneLandmark p = plane;
-      p.plane_map = transformPlane(T_self_peer, plane.plane_map);  // eq. 5
-      const Vector3 a = T_self_peer * plane.min_map, b = T_self_peer * plane.max_map;
-      p.min_map = a.cwiseMin(b);
-      p.max_map = a.cwiseMax(b);
-      if (p.kind == slam::PlaneKind::kVertical) p.segments_map = {slam::Segment{a, b}};
-      link.planes.push_back(p);
+      link.planes.push_back(slam::transformedPlane(T_self_peer, plane));  // eq. 5
     }
   }
 }

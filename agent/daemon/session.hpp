@@ -98,7 +98,9 @@ class Session : public Inbox {
   void updateAlignments(double now_s);
   void publishOwnEstimate(const std::string& peer, const slam::RefinedAlignment& refined, double now_s);
   slam::PeerMapLayer peerLayer(const std::string& peer) const;
+  bool ours(const std::string& source_agent) const;  // a vertex of our own map
   std::vector<slam::Room> ownRooms() const;
+  std::vector<slam::PlaneLandmark> ownPlanes() const;  // active ones
   // Paper §III-D: a linked peer's vertices re-expressed in our map frame (eqs. 4-5), the ones
   // associated with ours dropped, the rest added (once, when several peers hold the same room).
   void importPeerVertices();

@@ -103,16 +103,6 @@ Vector3 extentCentre(const PlaneLandmark& plane) {
   return 0.5 * (plane.min_map + plane.max_map);
 }
 
-PlaneLandmark transformed(const Isometry3& T, const PlaneLandmark& plane) {
-  PlaneLandmark out = plane;
-  out.plane_map = transformPlane(T, plane.plane_map);
-  for (auto& s : out.segments_map) s = Segment{T * s.a, T * s.b};
-  const Vector3 a = T * plane.min_map, b = T * plane.max_map;
-  out.min_map = a.cwiseMin(b);
-  out.max_map = a.cwiseMax(b);
-  return out;
-}
-
 // Greedy one-to-one matching of scored pairs (lowest score first).
 std::vector<std::pair<int, int>> oneToOne(std::vector<std::tuple<double, int, int>> scored) {
   std::sort(scored.begin(), scored.end());
@@ -150,6 +140,23 @@ bool pairsSwapped(const Matrix3& R, const Room& local, const std::vector<PlaneLa
 
 }  // namespace
 
+Room transformedRoom(const Isometry3& T_self_peer, const Room& room) {
+  Room out = room;
+  out.centre_map = T_self_peer * room.centre_map;  // room axes stay the map's
+  out.axis_map = T_self_peer.linear() * room.axis_map;
+  return out;
+}
+
+PlaneLandmark transformedPlane(const Isometry3& T_self_peer, const PlaneLandmark& plane) {
+  PlaneLandmark out = plane;
+  out.plane_map = transformPlane(T_self_peer, plane.plane_map);
+  for (auto& s : out.segments_map) s = Segment{T_self_peer * s.a, T_self_peer * s.b};
+  const Vector3 a = T_self_peer * plane.min_map, b = T_self_peer * plane.max_map;
+  out.min_map = a.cwiseMin(b);
+  out.max_map = a.cwiseMax(b);
+  return out;
+}
+
 Matrix6 scaledPriorCovariance(const Matrix6& covariance, const PeerAlignmentConfig& config) {
   Matrix6 c = 0.5 * (covariance + covariance.transpose());
   const double largest = c.diagonal().head<3>().maxCoeff();
@@ -169,8 +176,9 @@ PeerAssociations associatePeer(const Isometry3& T_self_peer, const std::vector<R
                                const PeerMapLayer& peer, const PeerAlignmentConfig& config) {
   PeerAssociations out;
   std::vector<std::tuple<double, int, int>> rooms;
-  for (const auto& p : peer.rooms) {
-    const Vector3 centre = T_self_peer * p.centre_map;
+  for (const auto& raw : peer.rooms) {
+    const Room p = transformedRoom(T_self_peer, raw);
+    const Vector3& centre = p.centre_map;
     for (const auto& l : local_rooms) {
       if (l.kind != p.kind) continue;
       const double distance = (l.centre_map - centre).head<2>().norm();
@@ -182,7 +190,7 @@ PeerAssociations associatePeer(const Isometry3& T_self_peer, const std::vector<R
         const double length = swapped ? p.width_m : p.length_m, width = swapped ? p.length_m : p.width_m;
         if (std::abs(length - l.length_m) > config.room_size_m || std::abs(width - l.width_m) > config.room_size_m)
           continue;
-      } else if (std::abs(l.axis_map.dot(T_self_peer.linear() * p.axis_map)) < std::cos(config.plane_angle_deg * kDeg)) {
+      } else if (std::abs(l.axis_map.dot(p.axis_map)) < std::cos(config.plane_angle_deg * kDeg)) {
         continue;
       }
       rooms.emplace_back(distance, l.id, p.id);
@@ -194,7 +202,7 @@ PeerAssociations associatePeer(const Isometry3& T_self_peer, const std::vector<R
   const double cos_gate = std::cos(config.plane_angle_deg * kDeg);
   for (const auto& raw : peer.planes) {
     if (!raw.active()) continue;
-    const PlaneLandmark p = transformed(T_self_peer, raw);
+    const PlaneLandmark p = transformedPlane(T_self_peer, raw);
     const Vector3 centre = extentCentre(p);
     for (const auto& l : local_planes) {
       if (!l.active() || l.kind != p.kind || l.plane_map.n.dot(p.plane_map.n) < cos_gate) continue;

@@ -61,6 +61,11 @@ struct RefinedAlignment {
   bool refined = false;  // false: no association, T_self_peer is the prior
 };
 
+// A peer's vertex in our map frame (paper eqs. 4-5): a room's centre and axis; a plane with
+// its extent (segments and box).
+Room transformedRoom(const Isometry3& T_self_peer, const Room& room);
+PlaneLandmark transformedPlane(const Isometry3& T_self_peer, const PlaneLandmark& plane);
+
 // Associates a peer vertex set with ours under T_self_peer (no optimisation).
 PeerAssociations associatePeer(const Isometry3& T_self_peer, const std::vector<Room>& local_rooms,
                                const std::vector<PlaneLandmark>& local_planes,
