@@ -1,5 +1,6 @@
 #include "agent/slam/sgraph.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "agent/slam/plane_extractor.hpp"
@@ -111,6 +112,22 @@ void SGraph::detectAndMapRooms() {
         p = planes_[p].merged_into;
     }
   }
+  // ... and is dropped when its walls no longer make a room: each pair two distinct active
+  // planes facing each other (two walls folded into one would tie the room factor to a
+  // single plane and pull the graph apart).
+  auto& rooms = room_mapper_.mutableRooms();
+  rooms.erase(std::remove_if(rooms.begin(), rooms.end(), [&](const Room& room) {
+                const int pairs = room.kind == RoomKind::kFourWall ? 2 : 1;
+                for (int k = 0; k < pairs; ++k) {
+                  const int a = room.planes[2 * k], b = room.planes[2 * k + 1];
+                  const int n = static_cast<int>(planes_.size());
+                  if (a < 0 || b < 0 || a >= n || b >= n || a == b || !planes_[a].active() || !planes_[b].active())
+                    return true;
+                  if (planes_[a].plane_map.n.dot(planes_[b].plane_map.n) > -0.9) return true;
+                }
+                return false;
+              }),
+              rooms.end());
 }
 
 void SGraph::scheduleOptimisation() {
