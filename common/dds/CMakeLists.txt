@@ -1,5 +1,6 @@
 # sgraphs_dds: the thin RAII layer over Fast DDS, the only library that sees generated types.
-add_library(sgraphs_dds participant.cpp qos.cpp traffic.cpp validation.cpp)
+find_package(OpenSSL REQUIRED)
+add_library(sgraphs_dds participant.cpp qos.cpp security.cpp traffic.cpp validation.cpp)
 target_include_directories(sgraphs_dds PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sgraphs_dds PUBLIC sgraphs_idl fastrtps fastcdr)
+target_link_libraries(sgraphs_dds PUBLIC sgraphs_idl fastrtps fastcdr PRIVATE OpenSSL::Crypto)
 sgraphs_warnings(sgraphs_dds)

@@ -8,3 +8,6 @@ if(TARGET sgraphs_descriptor)
                    SOURCES bandwidth_baseline_test.cpp ${PROJECT_SOURCE_DIR}/bench/bandwidth/baseline.cpp
                    LIBS sgraphs_descriptor LABELS unit)
 endif()
+if(TARGET sgraphs_dds)
+  sgraphs_add_test(dds_security_tests SOURCES security_test.cpp LIBS sgraphs_dds LABELS unit)
+endif()
