@@ -28,6 +28,16 @@ dds:
   max_instances: 20000   # rooms / planes per keyed topic (Fast DDS' default of 10 drops writes)
   user_multicast: ""     # "" = user data unicast per reader; "239.255.0.2" = one multicast send
 
+security:                # DDS Security (PKI-DH, Access-Permissions, AES-GCM-GMAC); off = any participant may join
+  enabled: false
+  dir: ""                # what `scripts/make_pki DIR --agents ...` wrote; files found by agent.name
+  identity_ca: ""        # each path "" = its place under dir: ca/identity_ca.pem
+  permissions_ca: ""     # ca/permissions_ca.pem
+  governance: ""         # governance.p7s
+  certificate: ""        # <agent.name>/cert.pem
+  private_key: ""        # <agent.name>/key.pem
+  permissions: ""        # <agent.name>/permissions.p7s
+
 limits:                  # bounds on samples received from peers
   max_descriptor_cells: 36000
   max_geometry_points: 400000

@@ -125,6 +125,14 @@ std::map<std::string, Setter> keyTable(AgentConfig& c) {
       {"dds.bulk_bytes_per_s", bind(&c.dds.bulk_bytes_per_s)},
       {"dds.max_instances", bind(&c.dds.max_instances)},
       {"dds.user_multicast", bind(&c.dds.user_multicast)},
+      {"security.enabled", bind(&c.security.enabled)},
+      {"security.dir", bind(&c.security.dir)},
+      {"security.identity_ca", bind(&c.security.identity_ca)},
+      {"security.permissions_ca", bind(&c.security.permissions_ca)},
+      {"security.governance", bind(&c.security.governance)},
+      {"security.certificate", bind(&c.security.certificate)},
+      {"security.private_key", bind(&c.security.private_key)},
+      {"security.permissions", bind(&c.security.permissions)},
       {"limits.max_descriptor_cells", bind(&c.limits.max_descriptor_cells)},
       {"limits.max_geometry_points", bind(&c.limits.max_geometry_points)},
       {"limits.max_alignment_rooms", bind(&c.limits.max_alignment_rooms)},
@@ -185,6 +193,11 @@ std::string check(const AgentConfig& c) {
   }
   if (!c.dds.multicast && c.dds.initial_peers.empty() && c.dds.discovery_server.empty()) {
     return "dds.initial_peers: required when dds.multicast is false (no way to find peers)";
+  }
+  if (c.security.enabled && c.security.dir.empty() &&
+      (c.security.identity_ca.empty() || c.security.permissions_ca.empty() || c.security.governance.empty() ||
+       c.security.certificate.empty() || c.security.private_key.empty() || c.security.permissions.empty())) {
+    return "security.dir: required when security.enabled is true (or name every security file)";
   }
   if (c.agent.status_period_s <= 0.0) return "agent.status_period_s: must be > 0";
   if (c.dds.liveliness_lease_s < 1.5 * c.agent.status_period_s) {

@@ -12,6 +12,7 @@
 #include "agent/slam/slam_config.hpp"
 #include "broker/broker_config.hpp"
 #include "common/dds/dds_config.hpp"
+#include "common/dds/security.hpp"
 #include "common/dds/validation.hpp"
 
 namespace sgraphs::agent {
@@ -74,6 +75,7 @@ struct AgentConfig {
   AgentSection agent;
   InputSection input;
   dds::DdsConfig dds;
+  dds::SecurityConfig security;
   dds::ValidationLimits limits;
   OutputSection output;
   LogSection log;

@@ -45,7 +45,7 @@ Daemon::Daemon(AgentConfig config)
     throw std::runtime_error("output.dir: cannot create '" + config_.output.dir + "': " +
                              error.message());
   }
-  transport_ = std::make_unique<Transport>(config_.dds, config_.limits, config_.agent.name, queue_);
+  transport_ = std::make_unique<Transport>(config_.dds, config_.security, config_.limits, config_.agent.name, queue_);
   if (config_.input.type != "none") {
     try {
       session_ = std::make_unique<Session>(config_, *transport_);

@@ -19,8 +19,18 @@ std::string handleText(const eprosima::fastrtps::rtps::InstanceHandle_t& handle)
 }  // namespace
 
 template <class T>
-void Transport::accept(T&& sample, const char* topic) {
-  if (const auto reason = dds::validate(sample, limits_, self_)) {
+std::optional<dds::RejectReason> Transport::check(const T& sample, const fdds::SampleInfo& info) const {
+  if (const auto reason = dds::validate(sample, limits_, self_)) return reason;
+  // A writer speaks only for the agent whose partition it publishes in.
+  if (participant_->writerPartition(info.publication_handle) != dds::authorOf(sample)) {
+    return dds::RejectReason::kWrongWriter;
+  }
+  return std::nullopt;
+}
+
+template <class T>
+void Transport::accept(T&& sample, const fdds::SampleInfo& info, const char* topic) {
+  if (const auto reason = check(sample, info)) {
     rejected_.add(*reason);
     // Rate-limited: a misbehaving peer must not flood the log (one line per 5 s at most).
     const std::int64_t now = std::chrono::steady_clock::now().time_since_epoch().count();
@@ -34,10 +44,10 @@ void Transport::accept(T&& sample, const char* topic) {
   queue_.push(Event(std::forward<T>(sample)));
 }
 
-Transport::Transport(const dds::DdsConfig& config, const dds::ValidationLimits& limits,
-                     const std::string& self, EventQueue<Event>& queue)
+Transport::Transport(const dds::DdsConfig& config, const dds::SecurityConfig& security,
+                     const dds::ValidationLimits& limits, const std::string& self, EventQueue<Event>& queue)
     : self_(self), limits_(limits), queue_(queue) {
-  participant_ = std::make_unique<dds::Participant>(config, "sgraphs-agent/" + self);
+  participant_ = std::make_unique<dds::Participant>(config, "sgraphs-agent/" + self, self, security);
   auto& p = *participant_;
   using K = dds::TopicKind;
   status_w_ = std::make_unique<dds::Writer<msg::AgentStatus, msg::AgentStatusPubSubType>>(
@@ -62,7 +72,7 @@ Transport::Transport(const dds::DdsConfig& config, const dds::ValidationLimits& 
   status_r_ = std::make_unique<dds::Reader<msg::AgentStatus, msg::AgentStatusPubSubType>>(
       p, topics::kStatus, K::kStatus, traffic_,
       [this](msg::AgentStatus&& s, const fdds::SampleInfo& info) {
-        if (const auto reason = dds::validate(s, limits_, self_)) {
+        if (const auto reason = check(s, info)) {
           rejected_.add(*reason);
           return;
         }
@@ -78,35 +88,35 @@ Transport::Transport(const dds::DdsConfig& config, const dds::ValidationLimits& 
   descriptor_r_ =
       std::make_unique<dds::Reader<msg::RoomDescriptor, msg::RoomDescriptorPubSubType>>(
           p, topics::kRoomDescriptors, K::kState, traffic_,
-          [this](msg::RoomDescriptor&& s, const fdds::SampleInfo&) {
-            accept(std::move(s), topics::kRoomDescriptors);
+          [this](msg::RoomDescriptor&& s, const fdds::SampleInfo& info) {
+            accept(std::move(s), info, topics::kRoomDescriptors);
           });
   room_r_ = std::make_unique<dds::Reader<msg::RoomVertex, msg::RoomVertexPubSubType>>(
       p, topics::kRoomVertices, K::kState, traffic_,
-      [this](msg::RoomVertex&& s, const fdds::SampleInfo&) {
-        accept(std::move(s), topics::kRoomVertices);
+      [this](msg::RoomVertex&& s, const fdds::SampleInfo& info) {
+        accept(std::move(s), info, topics::kRoomVertices);
       });
   plane_r_ = std::make_unique<dds::Reader<msg::PlaneVertex, msg::PlaneVertexPubSubType>>(
       p, topics::kPlaneVertices, K::kState, traffic_,
-      [this](msg::PlaneVertex&& s, const fdds::SampleInfo&) {
-        accept(std::move(s), topics::kPlaneVertices);
+      [this](msg::PlaneVertex&& s, const fdds::SampleInfo& info) {
+        accept(std::move(s), info, topics::kPlaneVertices);
       });
   // Requests and geometry not addressed to us are not ours to judge.
   request_r_ =
       std::make_unique<dds::Reader<msg::GeometryRequest, msg::GeometryRequestPubSubType>>(
           p, topics::kGeometryRequests, K::kRequest, traffic_,
-          [this](msg::GeometryRequest&& s, const fdds::SampleInfo&) {
-            if (s.owner() == self_) accept(std::move(s), topics::kGeometryRequests);
+          [this](msg::GeometryRequest&& s, const fdds::SampleInfo& info) {
+            if (s.owner() == self_) accept(std::move(s), info, topics::kGeometryRequests);
           });
   geometry_r_ = std::make_unique<dds::Reader<msg::RoomGeometry, msg::RoomGeometryPubSubType>>(
       p, topics::kRoomGeometry, K::kBulk, traffic_,
-      [this](msg::RoomGeometry&& s, const fdds::SampleInfo&) {
-        if (s.requester() == self_) accept(std::move(s), topics::kRoomGeometry);
+      [this](msg::RoomGeometry&& s, const fdds::SampleInfo& info) {
+        if (s.requester() == self_) accept(std::move(s), info, topics::kRoomGeometry);
       });
   alignment_r_ = std::make_unique<dds::Reader<msg::Alignment, msg::AlignmentPubSubType>>(
       p, topics::kAlignments, K::kState, traffic_,
-      [this](msg::Alignment&& s, const fdds::SampleInfo&) {
-        accept(std::move(s), topics::kAlignments);
+      [this](msg::Alignment&& s, const fdds::SampleInfo& info) {
+        accept(std::move(s), info, topics::kAlignments);
       });
 }
 

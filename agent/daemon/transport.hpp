@@ -41,8 +41,10 @@ using Event = std::variant<StatusReceived, WriterLost, msg::RoomDescriptor, msg:
 class Transport {
  public:
   // Throws std::runtime_error when DDS cannot start (the daemon exits 3).
-  Transport(const dds::DdsConfig& config, const dds::ValidationLimits& limits,
-            const std::string& self, EventQueue<Event>& queue);
+  // Its participant publishes in the partition `self` and, with security on, authenticates as
+  // `self` with the files under security.dir.
+  Transport(const dds::DdsConfig& config, const dds::SecurityConfig& security,
+            const dds::ValidationLimits& limits, const std::string& self, EventQueue<Event>& queue);
   ~Transport();
 
   bool publish(const msg::AgentStatus& s) { return status_w_->write(s); }
@@ -57,8 +59,11 @@ class Transport {
   const dds::RejectCounters& rejected() const { return rejected_; }
 
  private:
+  // Why a received sample is dropped (validation, or a writer outside its author's partition).
   template <class T>
-  void accept(T&& sample, const char* topic);
+  std::optional<dds::RejectReason> check(const T& sample, const eprosima::fastdds::dds::SampleInfo& info) const;
+  template <class T>
+  void accept(T&& sample, const eprosima::fastdds::dds::SampleInfo& info, const char* topic);
 
   std::string self_;
   dds::ValidationLimits limits_;

@@ -2,5 +2,5 @@
 find_package(OpenSSL REQUIRED)
 add_library(sgraphs_dds participant.cpp qos.cpp security.cpp traffic.cpp validation.cpp)
 target_include_directories(sgraphs_dds PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sgraphs_dds PUBLIC sgraphs_idl fastrtps fastcdr PRIVATE OpenSSL::Crypto)
+target_link_libraries(sgraphs_dds PUBLIC sgraphs_idl fastrtps fastcdr PRIVATE OpenSSL::Crypto spdlog::spdlog)
 sgraphs_warnings(sgraphs_dds)

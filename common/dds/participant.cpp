@@ -5,11 +5,14 @@
 #include <netinet/in.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+
+#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <memory>
@@ -111,6 +114,42 @@ fdds::DomainParticipantQos buildQos(const DdsConfig& config, const std::string& 
 
 }  // namespace
 
+// Discovery callbacks (Fast DDS threads): the partition of every remote writer, and the
+// participants that authentication refused.
+class Participant::Discovery : public fdds::DomainParticipantListener {
+ public:
+  void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    const auto& names = info.info.m_qos.m_partition.names();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
+      partitions_.erase(info.info.guid());
+    } else {
+      partitions_[info.info.guid()] = names.empty() ? std::string() : names.front();
+    }
+  }
+
+#if HAVE_SECURITY
+  void onParticipantAuthentication(fdds::DomainParticipant*, rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status != rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+    const auto n = ++refused_;
+    if (n == 1 || n % 100 == 0) spdlog::warn("DDS security: refused a participant that failed authentication ({} so far)", n);
+  }
+#endif
+
+  std::optional<std::string> partition(const rtps::GUID_t& writer) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = partitions_.find(writer);
+    if (it == partitions_.end()) return std::nullopt;
+    return it->second;
+  }
+  std::uint64_t refused() const { return refused_.load(); }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<rtps::GUID_t, std::string> partitions_;
+  std::atomic<std::uint64_t> refused_{0};
+};
+
 std::vector<std::string> resolveInterfaces(const std::vector<std::string>& interfaces) {
   std::vector<std::string> addresses;
   for (const auto& entry : interfaces) {
@@ -141,7 +180,9 @@ std::vector<std::string> resolveInterfaces(const std::vector<std::string>& inter
   return addresses;
 }
 
-Participant::Participant(const DdsConfig& config, const std::string& name) : config_(config) {
+Participant::Participant(const DdsConfig& config, const std::string& name, const std::string& partition,
+                         const SecurityConfig& security)
+    : config_(config), discovery_(std::make_unique<Discovery>()) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
   if (!config.profiles_file.empty()) {
@@ -153,13 +194,25 @@ Participant::Participant(const DdsConfig& config, const std::string& name) : con
   } else {
     qos = buildQos(config, name);
   }
-  participant_ = factory->create_participant(config.domain_id, qos);
+  if (security.enabled) {
+    const SecurityFiles files = securityFiles(security, partition);
+    if (const std::string error = checkSecurityFiles(files); !error.empty()) {
+      throw std::runtime_error("security: " + error);
+    }
+    for (const auto& [key, value] : securityProperties(files)) qos.properties().properties().emplace_back(key, value);
+  }
+  // Discovery callbacks only: every other status stays with the endpoints' own listeners.
+  participant_ = factory->create_participant(config.domain_id, qos, discovery_.get(), fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(config.domain_id));
   }
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  if (!partition.empty()) publisher_qos.partition().push_back(partition.c_str());
+  fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  subscriber_qos.partition().push_back("*");
+  publisher_ = participant_->create_publisher(publisher_qos);
+  subscriber_ = participant_->create_subscriber(subscriber_qos);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     factory->delete_participant(participant_);
     throw std::runtime_error("cannot create the DDS publisher/subscriber");
@@ -168,9 +221,16 @@ Participant::Participant(const DdsConfig& config, const std::string& name) : con
 
 Participant::~Participant() {
   if (participant_ == nullptr) return;
+  participant_->set_listener(nullptr);
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
+
+std::optional<std::string> Participant::writerPartition(const rtps::InstanceHandle_t& writer) const {
+  return discovery_->partition(rtps::iHandle2GUID(writer));
+}
+
+std::uint64_t Participant::refusedParticipants() const { return discovery_->refused(); }
 
 fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type) {
   std::lock_guard<std::mutex> lock(topics_mutex_);

@@ -9,20 +9,30 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <atomic>
 #include <map>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "common/dds/dds_config.hpp"
+#include "common/dds/security.hpp"
 
 namespace sgraphs::dds {
 
 // Name of the flow controller that bulk topics publish through.
 inline constexpr const char* kBulkFlowController = "sgraphs_bulk";
 
+// Writers publish in one partition, `partition` (an agent's name; empty = the default
+// partition); readers take every partition, and a received sample's writer partition is known
+// (writerPartition), so a sample that speaks for another agent can be told apart. With
+// `security.enabled` the builtin plugins are on and the permissions bind each identity to its
+// partition. Throws std::runtime_error naming the file and the reason when a security file is bad.
 class Participant {
  public:
-  Participant(const DdsConfig& config, const std::string& name);
+  Participant(const DdsConfig& config, const std::string& name, const std::string& partition = "",
+              const SecurityConfig& security = {});
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -36,8 +46,15 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
   const DdsConfig& config() const { return config_; }
 
+  // The partition a remote writer publishes in, once its discovery has been seen.
+  std::optional<std::string> writerPartition(const eprosima::fastrtps::rtps::InstanceHandle_t& writer) const;
+  // Remote participants that failed authentication (security on), so far.
+  std::uint64_t refusedParticipants() const;
+
  private:
+  class Discovery;
   DdsConfig config_;
+  std::unique_ptr<Discovery> discovery_;  // outlives participant_ (deleted first)
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -54,6 +54,7 @@ const char* toString(RejectReason reason) {
     case RejectReason::kBadEnum: return "bad_enum";
     case RejectReason::kBadId: return "bad_id";
     case RejectReason::kOwnId: return "own_id";
+    case RejectReason::kWrongWriter: return "wrong_writer";
     case RejectReason::kCount: break;
   }
   return "unknown";
@@ -153,5 +154,13 @@ std::map<std::string, std::uint64_t> RejectCounters::snapshot() const {
   }
   return out;
 }
+
+std::string authorOf(const msg::AgentStatus& s) { return s.agent().to_string(); }
+std::string authorOf(const msg::RoomDescriptor& s) { return s.agent().to_string(); }
+std::string authorOf(const msg::RoomVertex& s) { return s.agent().to_string(); }
+std::string authorOf(const msg::PlaneVertex& s) { return s.agent().to_string(); }
+std::string authorOf(const msg::GeometryRequest& s) { return s.requester().to_string(); }
+std::string authorOf(const msg::RoomGeometry& s) { return s.owner().to_string(); }
+std::string authorOf(const msg::Alignment& s) { return s.self_agent().to_string(); }
 
 }  // namespace sgraphs::dds

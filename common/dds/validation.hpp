@@ -22,6 +22,8 @@ enum class RejectReason : int {
   kBadEnum,        // unknown kind / orientation
   kBadId,          // empty or malformed agent name
   kOwnId,          // a sample that claims to come from us
+  kWrongWriter,    // a sample that speaks for an agent other than the one whose partition its
+                   // writer publishes in (with DDS Security: whose identity signed it)
   kCount
 };
 
@@ -43,6 +45,15 @@ Verdict validate(const msg::PlaneVertex& s, const ValidationLimits& limits, cons
 Verdict validate(const msg::GeometryRequest& s, const ValidationLimits& limits, const std::string& self);
 Verdict validate(const msg::RoomGeometry& s, const ValidationLimits& limits, const std::string& self);
 Verdict validate(const msg::Alignment& s, const ValidationLimits& limits, const std::string& self);
+
+// The agent a sample speaks for: the one that must have written it.
+std::string authorOf(const msg::AgentStatus& s);
+std::string authorOf(const msg::RoomDescriptor& s);
+std::string authorOf(const msg::RoomVertex& s);
+std::string authorOf(const msg::PlaneVertex& s);
+std::string authorOf(const msg::GeometryRequest& s);
+std::string authorOf(const msg::RoomGeometry& s);
+std::string authorOf(const msg::Alignment& s);
 
 class RejectCounters {
  public:
