@@ -292,6 +292,8 @@ void Daemon::writeOutputs() const {
   }
   stats["rejected"] = transport_->rejected().snapshot();
   stats["rejected_total"] = transport_->rejected().total();
+  stats["security"] = {{"enabled", config_.security.enabled},
+                       {"refused_participants", transport_->refusedParticipants()}};
   const fs::path dir(config_.output.dir);
   writeAtomically(dir / "stats.json", stats.dump(1));
   if (!session_) writeAtomically(dir / "received.json", recording_.toJson());

@@ -57,6 +57,7 @@ class Transport {
 
   const dds::TrafficCounters& traffic() const { return traffic_; }
   const dds::RejectCounters& rejected() const { return rejected_; }
+  std::uint64_t refusedParticipants() const { return participant_->refusedParticipants(); }
 
  private:
   // Why a received sample is dropped (validation, or a writer outside its author's partition).

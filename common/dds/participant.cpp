@@ -115,10 +115,12 @@ fdds::DomainParticipantQos buildQos(const DdsConfig& config, const std::string& 
 }  // namespace
 
 // Discovery callbacks (Fast DDS threads): the partition of every remote writer, and the
-// participants that authentication refused.
+// participants that authentication refused (as far as Fast DDS reports them: a handshake that
+// fails; a certificate of an unknown CA is dropped before any handshake, silently).
 class Participant::Discovery : public fdds::DomainParticipantListener {
  public:
-  void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+  void on_publisher_discovery(fdds::DomainParticipant* self, rtps::WriterDiscoveryInfo&& info) override {
+    if (info.info.guid().guidPrefix == self->guid().guidPrefix) return;  // our own writers
     const auto& names = info.info.m_qos.m_partition.names();
     std::lock_guard<std::mutex> lock(mutex_);
     if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
@@ -143,6 +145,10 @@ class Participant::Discovery : public fdds::DomainParticipantListener {
     return it->second;
   }
   std::uint64_t refused() const { return refused_.load(); }
+  std::size_t writers() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return partitions_.size();
+  }
 
  private:
   mutable std::mutex mutex_;
@@ -231,6 +237,8 @@ std::optional<std::string> Participant::writerPartition(const rtps::InstanceHand
 }
 
 std::uint64_t Participant::refusedParticipants() const { return discovery_->refused(); }
+
+std::size_t Participant::discoveredWriters() const { return discovery_->writers(); }
 
 fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type) {
   std::lock_guard<std::mutex> lock(topics_mutex_);

@@ -48,6 +48,8 @@ class Participant {
 
   // The partition a remote writer publishes in, once its discovery has been seen.
   std::optional<std::string> writerPartition(const eprosima::fastrtps::rtps::InstanceHandle_t& writer) const;
+  // Remote writers discovered so far (builtin discovery writers excluded).
+  std::size_t discoveredWriters() const;
   // Remote participants that failed authentication (security on), so far.
   std::uint64_t refusedParticipants() const;
 
