@@ -37,6 +37,7 @@ security:                # DDS Security (PKI-DH, Access-Permissions, AES-GCM-GMA
   certificate: ""        # <agent.name>/cert.pem
   private_key: ""        # <agent.name>/key.pem
   permissions: ""        # <agent.name>/permissions.p7s
+  partition_key: ""      # partition.key (the fleet's secret: partitions are keyed agent names)
 
 limits:                  # bounds on samples received from peers
   max_descriptor_cells: 36000

@@ -133,6 +133,7 @@ std::map<std::string, Setter> keyTable(AgentConfig& c) {
       {"security.certificate", bind(&c.security.certificate)},
       {"security.private_key", bind(&c.security.private_key)},
       {"security.permissions", bind(&c.security.permissions)},
+      {"security.partition_key", bind(&c.security.partition_key)},
       {"limits.max_descriptor_cells", bind(&c.limits.max_descriptor_cells)},
       {"limits.max_geometry_points", bind(&c.limits.max_geometry_points)},
       {"limits.max_alignment_rooms", bind(&c.limits.max_alignment_rooms)},
@@ -196,7 +197,8 @@ std::string check(const AgentConfig& c) {
   }
   if (c.security.enabled && c.security.dir.empty() &&
       (c.security.identity_ca.empty() || c.security.permissions_ca.empty() || c.security.governance.empty() ||
-       c.security.certificate.empty() || c.security.private_key.empty() || c.security.permissions.empty())) {
+       c.security.certificate.empty() || c.security.private_key.empty() || c.security.permissions.empty() ||
+       c.security.partition_key.empty())) {
     return "security.dir: required when security.enabled is true (or name every security file)";
   }
   if (c.agent.status_period_s <= 0.0) return "agent.status_period_s: must be > 0";

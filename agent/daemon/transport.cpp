@@ -22,7 +22,7 @@ template <class T>
 std::optional<dds::RejectReason> Transport::check(const T& sample, const fdds::SampleInfo& info) const {
   if (const auto reason = dds::validate(sample, limits_, self_)) return reason;
   // A writer speaks only for the agent whose partition it publishes in.
-  if (participant_->writerPartition(info.publication_handle) != dds::authorOf(sample)) {
+  if (participant_->writerPartition(info.publication_handle) != participant_->partitionOf(dds::authorOf(sample))) {
     return dds::RejectReason::kWrongWriter;
   }
   return std::nullopt;
@@ -47,7 +47,9 @@ void Transport::accept(T&& sample, const fdds::SampleInfo& info, const char* top
 Transport::Transport(const dds::DdsConfig& config, const dds::SecurityConfig& security,
                      const dds::ValidationLimits& limits, const std::string& self, EventQueue<Event>& queue)
     : self_(self), limits_(limits), queue_(queue) {
-  participant_ = std::make_unique<dds::Participant>(config, "sgraphs-agent/" + self, self, security);
+  // Participant names cross the wire in the clear even with security on: then they name nobody.
+  const std::string participant_name = security.enabled ? "sgraphs-agent" : "sgraphs-agent/" + self;
+  participant_ = std::make_unique<dds::Participant>(config, participant_name, self, security);
   auto& p = *participant_;
   using K = dds::TopicKind;
   status_w_ = std::make_unique<dds::Writer<msg::AgentStatus, msg::AgentStatusPubSubType>>(

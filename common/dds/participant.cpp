@@ -186,7 +186,7 @@ std::vector<std::string> resolveInterfaces(const std::vector<std::string>& inter
   return addresses;
 }
 
-Participant::Participant(const DdsConfig& config, const std::string& name, const std::string& partition,
+Participant::Participant(const DdsConfig& config, const std::string& name, const std::string& agent,
                          const SecurityConfig& security)
     : config_(config), discovery_(std::make_unique<Discovery>()) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -201,10 +201,11 @@ Participant::Participant(const DdsConfig& config, const std::string& name, const
     qos = buildQos(config, name);
   }
   if (security.enabled) {
-    const SecurityFiles files = securityFiles(security, partition);
+    const SecurityFiles files = securityFiles(security, agent);
     if (const std::string error = checkSecurityFiles(files); !error.empty()) {
       throw std::runtime_error("security: " + error);
     }
+    partition_key_ = files.partition_key;
     for (const auto& [key, value] : securityProperties(files)) qos.properties().properties().emplace_back(key, value);
   }
   // Discovery callbacks only: every other status stays with the endpoints' own listeners.
@@ -214,7 +215,7 @@ Participant::Participant(const DdsConfig& config, const std::string& name, const
                              std::to_string(config.domain_id));
   }
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
-  if (!partition.empty()) publisher_qos.partition().push_back(partition.c_str());
+  if (!agent.empty()) publisher_qos.partition().push_back(partitionOf(agent).c_str());
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
   subscriber_qos.partition().push_back("*");
   publisher_ = participant_->create_publisher(publisher_qos);
@@ -230,6 +231,10 @@ Participant::~Participant() {
   participant_->set_listener(nullptr);
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+std::string Participant::partitionOf(const std::string& agent) const {
+  return partition_key_.empty() ? agent : securedPartition(partition_key_, agent);
 }
 
 std::optional<std::string> Participant::writerPartition(const rtps::InstanceHandle_t& writer) const {

@@ -24,14 +24,15 @@ namespace sgraphs::dds {
 // Name of the flow controller that bulk topics publish through.
 inline constexpr const char* kBulkFlowController = "sgraphs_bulk";
 
-// Writers publish in one partition, `partition` (an agent's name; empty = the default
-// partition); readers take every partition, and a received sample's writer partition is known
-// (writerPartition), so a sample that speaks for another agent can be told apart. With
-// `security.enabled` the builtin plugins are on and the permissions bind each identity to its
-// partition. Throws std::runtime_error naming the file and the reason when a security file is bad.
+// Writers publish in the partition of one agent, `agent` (empty = the default partition);
+// readers take every partition, and a received sample's writer partition is known
+// (writerPartition), so a sample that speaks for another agent can be told apart (partitionOf).
+// With `security.enabled` the builtin plugins are on, the permissions bind each identity to its
+// partition, and partitions are keyed names (securedPartition). Throws std::runtime_error naming
+// the file and the reason when a security file is bad.
 class Participant {
  public:
-  Participant(const DdsConfig& config, const std::string& name, const std::string& partition = "",
+  Participant(const DdsConfig& config, const std::string& name, const std::string& agent = "",
               const SecurityConfig& security = {});
   ~Participant();
   Participant(const Participant&) = delete;
@@ -46,6 +47,8 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
   const DdsConfig& config() const { return config_; }
 
+  // The partition agent `agent`'s writers publish in.
+  std::string partitionOf(const std::string& agent) const;
   // The partition a remote writer publishes in, once its discovery has been seen.
   std::optional<std::string> writerPartition(const eprosima::fastrtps::rtps::InstanceHandle_t& writer) const;
   // Remote writers discovered so far (builtin discovery writers excluded).
@@ -56,6 +59,7 @@ class Participant {
  private:
   class Discovery;
   DdsConfig config_;
+  std::string partition_key_;             // security on: the fleet's partition key file
   std::unique_ptr<Discovery> discovery_;  // outlives participant_ (deleted first)
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

@@ -2,6 +2,7 @@
 
 #include <openssl/bio.h>
 #include <openssl/err.h>
+#include <openssl/evp.h>
 #include <openssl/pem.h>
 #include <openssl/pkcs7.h>
 #include <openssl/x509.h>
@@ -10,7 +11,9 @@
 #include <algorithm>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <optional>
 #include <regex>
 
 namespace sgraphs::dds {
@@ -153,7 +156,39 @@ std::string checkGrant(const std::string& permissions, const std::vector<std::st
   return subject_found ? "" : "subject not permitted: no grant for the certificate's subject";
 }
 
+// The partition key's bytes, if the file holds 64 hex digits.
+std::optional<std::vector<unsigned char>> readKey(const std::string& path) {
+  std::ifstream in(path);
+  std::string hex;
+  if (!(in >> hex) || hex.size() != 64) return std::nullopt;
+  std::vector<unsigned char> key;
+  for (std::size_t i = 0; i < hex.size(); i += 2) {
+    const std::string byte = hex.substr(i, 2);
+    if (byte.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos) return std::nullopt;
+    key.push_back(static_cast<unsigned char>(std::stoi(byte, nullptr, 16)));
+  }
+  return key;
+}
+
 }  // namespace
+
+std::string securedPartition(const std::string& key_file, const std::string& name) {
+  const auto key = readKey(key_file);
+  if (!key) return "";
+  unsigned char mac[EVP_MAX_MD_SIZE];
+  std::size_t size = 0;
+  if (EVP_Q_mac(nullptr, "HMAC", nullptr, "SHA256", nullptr, key->data(), key->size(),
+                reinterpret_cast<const unsigned char*>(name.data()), name.size(), mac, sizeof(mac), &size) == nullptr) {
+    return "";
+  }
+  static const char* digits = "0123456789abcdef";
+  std::string partition = "sgraphs-";
+  for (std::size_t i = 0; i < 16 && i < size; ++i) {
+    partition += digits[mac[i] >> 4];
+    partition += digits[mac[i] & 0xf];
+  }
+  return partition;
+}
 
 SecurityFiles securityFiles(const SecurityConfig& config, const std::string& name) {
   const std::filesystem::path dir(config.dir);
@@ -162,7 +197,8 @@ SecurityFiles securityFiles(const SecurityConfig& config, const std::string& nam
                        orDefault(config.governance, dir / "governance.p7s"),
                        orDefault(config.certificate, dir / name / "cert.pem"),
                        orDefault(config.private_key, dir / name / "key.pem"),
-                       orDefault(config.permissions, dir / name / "permissions.p7s")};
+                       orDefault(config.permissions, dir / name / "permissions.p7s"),
+                       orDefault(config.partition_key, dir / "partition.key")};
 }
 
 std::string checkSecurityFiles(const SecurityFiles& files) {
@@ -193,6 +229,8 @@ std::string checkSecurityFiles(const SecurityFiles& files) {
   if (const std::string why = checkGrant(permissions, subjectOf(cert.get())); !why.empty()) {
     return files.permissions + ": " + why;
   }
+  if (!openFile(files.partition_key, error)) return error;
+  if (!readKey(files.partition_key)) return files.partition_key + ": not a key of 64 hex digits";
   return "";
 }
 

@@ -20,10 +20,11 @@ struct SecurityConfig {
   std::string certificate;     // default DIR/<name>/cert.pem
   std::string private_key;     // default DIR/<name>/key.pem
   std::string permissions;     // default DIR/<name>/permissions.p7s
+  std::string partition_key;   // default DIR/partition.key
 };
 
 struct SecurityFiles {
-  std::string identity_ca, permissions_ca, governance, certificate, private_key, permissions;
+  std::string identity_ca, permissions_ca, governance, certificate, private_key, permissions, partition_key;
 };
 
 // The files of participant `name`, with every default filled in (no file is read).
@@ -32,8 +33,14 @@ SecurityFiles securityFiles(const SecurityConfig& config, const std::string& nam
 // Reads and checks them: each file exists and parses; the certificate is signed by the identity
 // CA and valid now; the private key belongs to the certificate; governance and permissions are
 // S/MIME documents signed by the permissions CA; the permissions grant the certificate's subject
-// and are valid now. Returns "" when all hold, else "FILE: reason" for the first that does not.
+// and are valid now; the partition key is 64 hex digits. Returns "" when all hold, else "FILE: reason" for the first that does not.
 std::string checkSecurityFiles(const SecurityFiles& files);
+
+// The partition agent `name` publishes in when secured: "sgraphs-" + the first 128 bits of
+// HMAC-SHA256(key, name) in hex. Permissions cross the wire in the clear during the handshake;
+// this way they name no agent, and only holders of the fleet's key can tie a partition to a name.
+// `key_file` holds the key as 64 hex digits; "" when the file cannot be read.
+std::string securedPartition(const std::string& key_file, const std::string& name);
 
 // The participant properties that switch the builtin plugins on with these files.
 std::vector<std::pair<std::string, std::string>> securityProperties(const SecurityFiles& files);

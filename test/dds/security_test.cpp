@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 
@@ -52,9 +53,26 @@ TEST_F(SecurityFilesTest, DefaultsFollowTheMakePkiLayout) {
   EXPECT_EQ(f.permissions, (root_ / "fleet" / "a" / "permissions.p7s").string());
   EXPECT_EQ(f.identity_ca, (root_ / "fleet" / "ca" / "identity_ca.pem").string());
   const auto props = securityProperties(f);
+  EXPECT_EQ(f.partition_key, (root_ / "fleet" / "partition.key").string());
   ASSERT_EQ(props.size(), 9u);
   EXPECT_EQ(props[0], std::make_pair(std::string("dds.sec.auth.plugin"), std::string("builtin.PKI-DH")));
   EXPECT_EQ(props[2].second, "file://" + f.certificate);
+}
+
+TEST_F(SecurityFilesTest, PartitionsAreKeyedNamesAsMakePkiWritesThem) {
+  const std::string key = filesOf("a").partition_key;
+  const std::string pa = securedPartition(key, "a");
+  EXPECT_EQ(pa.size(), 8u + 32u);
+  EXPECT_EQ(pa.rfind("sgraphs-", 0), 0u);
+  EXPECT_NE(pa, securedPartition(key, "b"));
+  SecurityConfig other;
+  other.dir = (root_ / "other").string();
+  EXPECT_NE(pa, securedPartition(securityFiles(other, "a").partition_key, "a")) << "another fleet's key";
+  std::ifstream in(root_ / "fleet" / "a" / "permissions.xml");
+  const std::string permissions((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(permissions.find("<partition>" + pa + "</partition>"), std::string::npos);
+  EXPECT_EQ(permissions.find(">a<"), std::string::npos) << "the permissions name the agent";
+  EXPECT_EQ(securedPartition((root_ / "nowhere").string(), "a"), "");
 }
 
 TEST_F(SecurityFilesTest, MissingAgentIsNamed) {

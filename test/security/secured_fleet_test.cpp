@@ -16,6 +16,8 @@
 #include "idl/sgraphsPubSubTypes.h"
 #include "test/support/agent_process.hpp"
 
+#include <spawn.h>
+
 namespace sgraphs::test {
 namespace {
 
@@ -31,10 +33,16 @@ class SecuredFleet : public ::testing::Test {
   static void SetUpTestSuite() {
     pki_ = testDir("pki");
     const std::string make_pki = std::string(SGRAPHS_SOURCE_DIR) + "/scripts/make_pki ";
-    ASSERT_EQ(std::system((make_pki + (pki_ / "fleet").string() + " --agents a,b,c >/dev/null").c_str()), 0);
+    ASSERT_EQ(std::system((make_pki + (pki_ / "fleet").string() + " --agents a,b,c,robot-alpha-7,robot-bravo-7 >/dev/null").c_str()), 0);
     ASSERT_EQ(std::system((make_pki + (pki_ / "other").string() + " --agents b >/dev/null").c_str()), 0);
   }
   static void TearDownTestSuite() { fs::remove_all(pki_); }
+  void TearDown() override {
+    for (const auto& dir : dirs_) fs::remove_all(dir);
+  }
+  // A fresh directory for this test's agents, removed when the test ends (passed or not).
+  fs::path dir(const std::string& name) { return dirs_.emplace_back(testDir(name)); }
+  std::vector<fs::path> dirs_;
 
   static dds::SecurityConfig credentials(const std::string& fleet) {
     dds::SecurityConfig s;
@@ -50,7 +58,7 @@ class SecuredFleet : public ::testing::Test {
       sets.push_back("security.enabled=true");
       sets.push_back("security.dir=" + (pki_ / "fleet").string());
     }
-    return std::make_unique<AgentProcess>("a", testDir(dir_name), sets);
+    return std::make_unique<AgentProcess>("a", dir(dir_name), sets);
   }
   static fs::path pki_;
 };
@@ -162,6 +170,113 @@ TEST_F(SecuredFleet, AgentWritingUnderAnotherNameIsDroppedAndCounted) {
   EXPECT_FALSE(holdsRoomsOf(*a, "c"));
   EXPECT_GE(rejected(*a, "wrong_writer"), 1);
   EXPECT_EQ(a->stop(), 0);
+}
+
+// tshark on loopback for one domain's ports, into a pcap file; stopped by pid.
+class Capture {
+ public:
+  Capture(int domain, const fs::path& file) {
+    const int first = 7400 + 250 * domain;
+    std::vector<std::string> args{"/usr/bin/tshark", "-q", "-i", "lo", "-f",
+                                  "udp portrange " + std::to_string(first) + "-" + std::to_string(first + 249),
+                                  "-w", file.string()};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    const std::string log = file.string() + ".log";
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    // tshark says "Capturing on" once the filter is in place.
+    eventually(10s, [&] {
+      std::ifstream in(log);
+      return std::string(std::istreambuf_iterator<char>(in), {}).find("Capturing on") != std::string::npos;
+    });
+  }
+  ~Capture() { stop(); }
+  void stop() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGINT);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+  bool started() const { return pid_ > 0; }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+std::string fileText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// What a capture of the plain run shows and the secured one must not: the agents' names (in
+// participant names, partitions and every sample's key) and the topic and type names.
+TEST_F(SecuredFleet, CaptureOfSecuredRunHoldsNoPlaintext) {
+  if (!fs::exists("/usr/bin/tshark")) GTEST_SKIP() << "tshark is not installed (scripts/setup installs it)";
+  const std::vector<std::string> markers{"robot-alpha-7", "robot-bravo-7", "sgraphs/room_vertices",
+                                         "RoomVertex"};
+  for (const bool secured : {false, true}) {
+    SCOPED_TRACE(secured ? "secured" : "plain");
+    const int domain = kDomainBase + 4 + (secured ? 1 : 0);
+    const fs::path run_dir = dir(secured ? "capture-secured" : "capture-plain");
+    const fs::path pcap = run_dir / "rtps.pcap";
+    Capture capture(domain, pcap);
+    ASSERT_TRUE(capture.started());
+    std::vector<std::unique_ptr<AgentProcess>> agents;
+    for (const std::string name : {"robot-alpha-7", "robot-bravo-7"}) {
+      std::vector<std::string> sets{"dds.domain_id=" + std::to_string(domain), "dds.shared_memory=false",
+                                    "agent.stats_period_s=0.2", "synthetic.rooms=3", "synthetic.planes=6"};
+      if (secured) {
+        sets.push_back("security.enabled=true");
+        sets.push_back("security.dir=" + (pki_ / "fleet").string());
+      }
+      agents.push_back(std::make_unique<AgentProcess>(name, run_dir, sets));
+    }
+    EXPECT_TRUE(eventually(15s, [&] {
+      return holdsRoomsOf(*agents[0], "robot-bravo-7") && holdsRoomsOf(*agents[1], "robot-alpha-7");
+    })) << "the agents did not exchange their rooms";
+    for (auto& agent : agents) EXPECT_EQ(agent->stop(), 0);
+    capture.stop();
+    const std::string bytes = fileText(pcap);
+    ASSERT_GT(bytes.size(), 1000u) << "nothing captured";
+    std::cout << (secured ? "secured" : "plain") << " capture: " << bytes.size() << " bytes\n";
+    for (const auto& marker : markers) {
+      const bool found = bytes.find(marker) != std::string::npos;
+      EXPECT_EQ(found, !secured) << "'" << marker << "' " << (found ? "is" : "is not") << " in the capture";
+    }
+  }
+}
+
+// The demo's two robots with security on: the same figures as the plain demo test asks for.
+TEST_F(SecuredFleet, SecuredAgentsMapConstructionSiteAsUnsecured) {
+  const fs::path out = dir("secured-demo");
+  const int domain = kDomainBase + 6;
+  const std::string command = std::string("SGRAPHS_BIN_DIR=") + SGRAPHS_BIN_DIR + " " + SGRAPHS_SOURCE_DIR +
+                              "/scripts/demo --no-setup --rate 8 --domain " + std::to_string(domain) +
+                              " --out " + (out / "run").string() + " --set security.enabled=true --set security.dir=" +
+                              (pki_ / "fleet").string() + " > " + (out / "demo.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << "see " << out / "demo.log";
+  std::ifstream in(out / "run" / "report.json");
+  const auto report = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_TRUE(report.contains("agents"));
+  for (const std::string name : {"a", "b"}) {
+    const std::string peer = name == "a" ? "b" : "a";
+    const auto& agent = report["agents"][name];
+    ASSERT_TRUE(agent["alignment_error_m"].contains(peer)) << name << " never aligned";
+    EXPECT_LE(agent["alignment_error_m"][peer].get<double>(), 0.05) << name;
+    EXPECT_LE(agent["alignment_error_deg"][peer].get<double>(), 0.5) << name;
+    EXPECT_EQ(agent["rooms_in_map"], agent["rooms_gt"]) << name << ": every room, own or imported";
+    EXPECT_LE(agent["ate_rmse_m"].get<double>(), 0.02) << name;
+    std::ifstream stats_in(out / "run" / name / "stats.json");
+    const auto stats = nlohmann::json::parse(stats_in, nullptr, false);
+    EXPECT_TRUE(stats["security"]["enabled"].get<bool>());
+    EXPECT_EQ(stats["rejected_total"].get<int>(), 0) << name;
+  }
 }
 
 }  // namespace
