@@ -85,6 +85,23 @@ struct Probe {
   dds::Reader<msg::PlaneVertex, msg::PlaneVertexPubSubType> planes;
 };
 
+// What build/bin/cyclone_probe read in `seconds` (Cyclone DDS on loopback only); nullopt when
+// it was not built (no cyclonedds-dev).
+std::optional<nlohmann::json> cycloneProbe(int domain, int seconds) {
+  const fs::path probe = fs::path(SGRAPHS_BIN_DIR) / "cyclone_probe";
+  if (!fs::exists(probe)) return std::nullopt;
+  const fs::path out = fs::temp_directory_path() / ("sgraphs-cyclone-" + std::to_string(getpid()) + ".json");
+  const std::string uri = "<CycloneDDS><Domain><General><Interfaces><NetworkInterface address=\"127.0.0.1\" "
+                          "multicast=\"true\"/></Interfaces></General></Domain></CycloneDDS>";
+  const std::string command = "CYCLONEDDS_URI='" + uri + "' " + probe.string() + " " + std::to_string(domain) + " " +
+                              std::to_string(seconds) + " > " + out.string();
+  if (std::system(command.c_str()) != 0) return nlohmann::json::object();
+  std::ifstream in(out);
+  auto result = nlohmann::json::parse(in, nullptr, false);
+  fs::remove(out);
+  return result;
+}
+
 int rejected(const AgentProcess& agent, const std::string& reason) {
   const auto stats = agent.read("stats.json");
   return stats ? (*stats)["rejected"].value(reason, 0) : -1;
@@ -107,6 +124,11 @@ TEST_F(SecuredFleet, ParticipantWithoutCredentialsSeesAndChangesNothing) {
       injector.write(agent::synthetic::room("x", 7));
       return probe.received.load() >= 9 && holdsRoomsOf(*a, "x");
     });
+    // Another vendor's reader, of every partition, on the same domain.
+    const auto cyclone = cycloneProbe(domain, 3);
+    if (cyclone) {
+      EXPECT_EQ((*cyclone)["room_vertices"].get<int>() > 0, !secured) << "Cyclone DDS read " << cyclone->dump();
+    }
     if (secured) {
       EXPECT_FALSE(reached);
       EXPECT_EQ(probe.received.load(), 0) << "an outsider read the secured agent's vertices";
