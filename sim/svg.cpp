@@ -20,6 +20,15 @@ std::string num(double v) {
   return b;
 }
 
+std::string fixed(double v, int decimals) {
+  char b[48];
+  std::snprintf(b, sizeof(b), "%.*f", decimals, v);
+  return b;
+}
+
+const char* kMergedColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
+
 }  // namespace
 
 std::string renderSvg(const Simulation& sim) {
@@ -89,6 +98,50 @@ std::string renderSvg(const Simulation& sim) {
       << run.spec.name << "</text>\n";
   }
   s << "</svg>\n";
+  return s.str();
+}
+
+std::string renderMergedMap(const std::vector<MergedMapLayer>& layers, const std::string& base) {
+  bool any = false;
+  Eigen::Vector2d lo(0, 0), hi(0, 0);
+  auto extend = [&](const Vector3& p) {
+    if (!any) lo = hi = p.head<2>();
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+    any = true;
+  };
+  for (const auto& layer : layers) {
+    for (const auto& [a, b] : layer.walls) extend(a), extend(b);
+    for (const auto& room : layer.rooms) extend(room.first);
+  }
+  if (!any) return "";
+  const double margin = 2.0, scale = 20.0;  // m, px per m
+  lo -= Eigen::Vector2d::Constant(margin);
+  hi += Eigen::Vector2d::Constant(margin);
+  const double w = (hi.x() - lo.x()) * scale, h = (hi.y() - lo.y()) * scale;
+  // World y points up; SVG y points down.
+  auto X = [&](double x) { return fixed((x - lo.x()) * scale, 1); };
+  auto Y = [&](double y) { return fixed((hi.y() - y) * scale, 1); };
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fixed(w, 0) << "\" height=\""
+    << fixed(h + 30, 0) << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string legend;
+  for (const auto& layer : layers) {
+    const char* colour = kMergedColours[layer.colour % (sizeof(kMergedColours) / sizeof(kMergedColours[0]))];
+    for (const auto& [a, b] : layer.walls)
+      s << "<line x1=\"" << X(a.x()) << "\" y1=\"" << Y(a.y()) << "\" x2=\"" << X(b.x()) << "\" y2=\""
+        << Y(b.y()) << "\" stroke=\"" << colour << "\" stroke-width=\"2\" opacity=\"0.7\"/>\n";
+    for (const auto& [c, label] : layer.rooms) {
+      s << "<circle cx=\"" << X(c.x()) << "\" cy=\"" << Y(c.y()) << "\" r=\"5\" fill=\"" << colour << "\"/>\n";
+      s << "<text x=\"" << fixed((c.x() - lo.x()) * scale + 7, 1) << "\" y=\""
+        << fixed((hi.y() - c.y()) * scale + 4, 1) << "\" font-size=\"11\" fill=\"" << colour << "\">"
+        << label << "</text>\n";
+    }
+    legend += (legend.empty() ? "" : "  ") + layer.agent;
+  }
+  s << "<text x=\"10\" y=\"" << fixed(h + 20, 0) << "\" font-size=\"13\">Merged map in the frame of "
+    << base << " (through its estimated alignments); colours by source agent: " << legend
+    << "</text>\n</svg>\n";
   return s.str();
 }
 

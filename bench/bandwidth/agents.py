@@ -1,11 +1,10 @@
-"""Runs a scenario's agents as processes on loopback, like scripts/demo, with extra --set
-overrides and each agent wrapped in /usr/bin/time -v (CPU seconds, peak RSS). Shared by
+"""Runs a scenario's agents as processes on loopback through build/bin/sgraphs-launch (the one
+launcher, as scripts/demo does), with extra --set overrides and each agent wrapped in
+/usr/bin/time -v (CPU seconds, peak RSS); evaluates with sgraphs-eval --fleet. Shared by
 scripts/measure_bandwidth and scripts/scale_bench."""
 import json
 import re
 import subprocess
-import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -27,35 +26,17 @@ def export_world(scenario, seed, out):
 
 def run_agents(scenario, seed, out, robots, rate, domain, sets=(), timeout_s=1800):
     """Starts one agent per robot on one shared clock; returns (start_unix_s, exit codes)."""
-    start = time.time() + 2.0 + 0.1 * len(robots)
-    procs = {}
+    cmd = [str(bin_dir() / "sgraphs-launch"), "--world", str(out / "world" / "world.yaml"),
+           "--scenario", str(scenario), "--seed", str(seed), "--out", str(out),
+           "--domain", str(domain), "--rate", str(rate), "--timeout", str(timeout_s),
+           "--prefix", "/usr/bin/time -v -o {dir}/time.txt"]
     for robot in robots:
-        d = out / robot
-        d.mkdir(parents=True, exist_ok=True)
-        args = {"agent.name": robot, "input.type": "sim", "input.scenario": scenario,
-                "input.seed": seed, "input.robot": robot, "input.rate": rate,
-                "input.start_unix_s": f"{start:.3f}", "agent.linger_s": 5,
-                "dds.domain_id": domain, "output.dir": d, "log.file": d / "agent.log"}
-        cmd = ["/usr/bin/time", "-v", "-o", str(d / "time.txt"), str(bin_dir() / "sgraphs-agent")]
-        for k, v in args.items():
-            cmd += ["--set", f"{k}={v}"]
-        for s in sets:
-            cmd += ["--set", s]
-        procs[robot] = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + timeout_s
-    codes = {}
-    try:
-        for robot, p in procs.items():
-            codes[robot] = p.wait(timeout=max(1.0, deadline - time.time()))
-    finally:
-        for p in procs.values():
-            if p.poll() is None:
-                p.terminate()
-                try:
-                    p.wait(timeout=10)
-                except subprocess.TimeoutExpired:
-                    p.kill()
-    return start, codes
+        cmd += ["--robot", robot]
+    for s in sets:
+        cmd += ["--set", s]
+    subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL)
+    launch = json.loads((out / "launch.json").read_text())
+    return launch["start_unix_s"], {name: a["exit"] for name, a in launch["agents"].items()}
 
 
 def process_usage(time_txt):
@@ -70,15 +51,18 @@ def process_usage(time_txt):
             "peak_rss_mib": None if rss is None else round(rss / 1024.0, 1)}
 
 
-def evaluate(out, robots):
-    """sgraphs-eval per agent, then scripts/demo_report.py (report.json with the baselines)."""
-    for robot in robots:
-        subprocess.run([str(bin_dir() / "sgraphs-eval"), "--world", str(out / "world" / "world.yaml"),
-                        "--robot", robot, "--run", str(out / robot)],
-                       check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    subprocess.run([sys.executable, str(ROOT / "scripts" / "demo_report.py"),
-                    str(out / "world" / "world.yaml"), str(out)], check=False,
-                   stdout=subprocess.DEVNULL)
+def evaluate(out, robots, scenario, seed):
+    """sgraphs-baseline (if built), then sgraphs-eval --fleet: report.json with the baselines."""
+    world = out / "world" / "world.yaml"
+    baseline = bin_dir() / "sgraphs-baseline"
+    if baseline.exists():
+        cmd = [str(baseline), "--scenario", str(scenario), "--seed", str(seed), "--run", str(out),
+               "--out", str(out / "baselines.json")]
+        for robot in robots:
+            cmd += ["--robot", robot]
+        subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL)
+    subprocess.run([str(bin_dir() / "sgraphs-eval"), "--world", str(world), "--fleet", str(out)],
+                   check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     path = out / "report.json"
     return json.loads(path.read_text()) if path.exists() else {}
 

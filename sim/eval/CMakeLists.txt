@@ -1,6 +1,8 @@
-# sgraphs_eval: metrics of one agent's outputs against the simulator's ground truth (DESIGN §8),
+# sgraphs_eval: metrics of agents' outputs against the simulator's ground truth (DESIGN §8): per agent and
+# for the fleet (alignments, consistency, merged map),
 # and the sgraphs-eval executable. Reads files only: no dependency on the agent's code.
-add_library(sgraphs_eval trajectory_error.cpp map_metrics.cpp report.cpp)
+add_library(sgraphs_eval trajectory_error.cpp map_metrics.cpp report.cpp fleet_report.cpp
+                         fleet_table.cpp merged_map.cpp)
 target_include_directories(sgraphs_eval PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sgraphs_eval PUBLIC sgraphs_sim nlohmann_json::nlohmann_json)
 sgraphs_warnings(sgraphs_eval)

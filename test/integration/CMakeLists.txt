@@ -1,24 +1,24 @@
 # Multi-process tests: real sgraphs-agent processes on loopback, one DDS domain per test.
 if(TARGET sgraphs-agent)
   sgraphs_add_test(transport_integration_tests SOURCES transport_test.cpp
-                   LIBS nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
+                   LIBS sgraphs_launch nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
   target_include_directories(transport_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(transport_integration_tests sgraphs-agent)
   sgraphs_add_test(bandwidth_integration_tests SOURCES bandwidth_multicast_test.cpp
-                   LIBS nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
+                   LIBS sgraphs_launch nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
   target_include_directories(bandwidth_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(bandwidth_integration_tests sgraphs-agent)
 endif()
 
 # Whole scenarios through scripts/demo (no setup, replay 8x): issue 6's figures from
 # report.json. Each run takes well under a minute of wall time on 2 cores.
-if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim)
+if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim AND TARGET sgraphs-launch)
   add_executable(demo_integration_tests demo_test.cpp)
   target_link_libraries(demo_integration_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(demo_integration_tests PRIVATE
     SGRAPHS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SGRAPHS_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   sgraphs_warnings(demo_integration_tests)
-  add_dependencies(demo_integration_tests sgraphs-agent sgraphs-eval sgraphs-sim)
+  add_dependencies(demo_integration_tests sgraphs-agent sgraphs-eval sgraphs-sim sgraphs-launch)
   add_test(NAME Demo.TwoRobotsAlignAndCompleteTheMapFasterThanOne
            COMMAND demo_integration_tests --gtest_filter=Demo.TwoRobots*)
   add_test(NAME Demo.FourAgentsOnOffice4 COMMAND demo_integration_tests --gtest_filter=Demo.FourAgents*)

@@ -23,10 +23,10 @@ TEST(BandwidthMulticast, EveryoneGetsEverythingAndEachSampleIsCountedOnce) {
   const std::vector<std::pair<std::string, int>> agents_planes{{"a", 6}, {"b", 7}, {"c", 8}};
   std::vector<std::unique_ptr<AgentProcess>> agents;
   for (const auto& [name, planes] : agents_planes) {
+    // The launcher's default dds.user_multicast is the group (239.255.0.2).
     agents.push_back(std::make_unique<AgentProcess>(
-        name, dir,
-        std::vector<std::string>{"dds.domain_id=105", "dds.shared_memory=false",
-                                 "dds.user_multicast=239.255.0.2", "agent.stats_period_s=0.2",
+        name, dir, 105,
+        std::vector<std::string>{"dds.shared_memory=false", "agent.stats_period_s=0.2",
                                  "synthetic.rooms=3", "synthetic.planes=" + std::to_string(planes)}));
   }
   for (const auto& agent : agents) {

@@ -22,14 +22,15 @@ struct Variant {
 void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
 
 const Variant kDefault{"shm_multicast", 60, {}};
+// No multicast at all: user data unicast per reader too (the launcher's default is a group).
 const Variant kUnicast{"udp_initial_peers", 70,
                        {"dds.shared_memory=false", "dds.multicast=false",
-                        "dds.initial_peers=[127.0.0.1]"}};
+                        "dds.initial_peers=[127.0.0.1]", "dds.user_multicast=\"\""}};
 
-std::vector<std::string> settings(const Variant& v, int domain_offset,
-                                  std::vector<std::string> extra) {
+int domain(const Variant& v, int offset) { return v.domain_base + offset; }
+
+std::vector<std::string> settings(const Variant& v, std::vector<std::string> extra) {
   std::vector<std::string> sets = v.sets;
-  sets.push_back("dds.domain_id=" + std::to_string(v.domain_base + domain_offset));
   sets.push_back("agent.stats_period_s=0.2");
   sets.insert(sets.end(), extra.begin(), extra.end());
   return sets;
@@ -85,8 +86,8 @@ TEST_P(TransportTest, ThreeAgentsFindEachOtherAndALateJoinerGetsEverything) {
   std::vector<std::unique_ptr<AgentProcess>> agents;
   for (int i = 0; i < 3; ++i) {
     const auto& p = published[i];
-    agents.push_back(std::make_unique<AgentProcess>(p.name, dir,
-                                                    settings(v, 0, synthetic(p.rooms, p.planes))));
+    agents.push_back(std::make_unique<AgentProcess>(p.name, dir, domain(v, 0),
+                                                    settings(v, synthetic(p.rooms, p.planes))));
   }
   const bool all_listed = eventually(10s, [&] {
     return listsExactly(*agents[0], {"b", "c"}) && listsExactly(*agents[1], {"a", "c"}) &&
@@ -99,7 +100,7 @@ TEST_P(TransportTest, ThreeAgentsFindEachOtherAndALateJoinerGetsEverything) {
   }
 
   std::this_thread::sleep_for(10s);  // the late joiner starts 10 s after the others
-  AgentProcess late("late", dir, settings(v, 0, {}));
+  AgentProcess late("late", dir, domain(v, 0), settings(v, {}));
   EXPECT_TRUE(eventually(10s, [&] { return listsExactly(late, {"a", "b", "c"}); }));
   EXPECT_TRUE(eventually(10s, [&] { return receivedEverything(late, published); }))
       << "transient-local state did not reach the late joiner";
@@ -124,8 +125,9 @@ TEST_P(TransportTest, AKilledAgentIsDroppedWithinTheLeaseAndReAddedOnRestart) {
   const Variant& v = GetParam();
   const auto dir = testDir(std::string("kill-") + v.name);
   constexpr double kLease = 2.0;  // dds.liveliness_lease_s
-  auto sets = settings(v, 1, {"dds.liveliness_lease_s=2.0"});
-  AgentProcess a("a", dir, sets), b("b", dir, sets), c("c", dir, sets);
+  const auto sets = settings(v, {"dds.liveliness_lease_s=2.0"});
+  AgentProcess a("a", dir, domain(v, 1), sets), b("b", dir, domain(v, 1), sets),
+      c("c", dir, domain(v, 1), sets);
   ASSERT_TRUE(eventually(10s, [&] {
     return listsExactly(a, {"b", "c"}) && listsExactly(b, {"a", "c"}) && listsExactly(c, {"a", "b"});
   }));
@@ -157,9 +159,8 @@ INSTANTIATE_TEST_SUITE_P(Transports, TransportTest, ::testing::Values(kDefault, 
 
 TEST(TransportScale, ThreeHundredRoomsAndAThousandPlanesArriveWhole) {
   const auto dir = testDir("scale");
-  const auto sets = settings(kDefault, 5, synthetic(300, 1000));
-  AgentProcess a("a", dir, sets);
-  AgentProcess b("b", dir, settings(kDefault, 5, {}));
+  AgentProcess a("a", dir, domain(kDefault, 5), settings(kDefault, synthetic(300, 1000)));
+  AgentProcess b("b", dir, domain(kDefault, 5), settings(kDefault, {}));
   const std::vector<Published> published{{"a", 300, 1000}};
   EXPECT_TRUE(eventually(20s, [&] { return receivedEverything(b, published); }))
       << "past Fast DDS' default of 10 instances, writes must not be lost";
@@ -175,11 +176,11 @@ TEST(TransportScale, AMegabyteRoomGeometryCrossesUdp) {
   constexpr int kPoints = 175'000;  // 3 int16 each: 1.05 MB of points
   auto udp = [](std::vector<std::string> extra) {
     extra.push_back("dds.shared_memory=false");
-    return settings(kDefault, 6, extra);
+    return settings(kDefault, extra);
   };
-  AgentProcess owner("owner", dir,
+  AgentProcess owner("owner", dir, domain(kDefault, 6),
                      udp({"synthetic.rooms=1", "synthetic.geometry_points=" + std::to_string(kPoints)}));
-  AgentProcess asker("asker", dir, udp({"synthetic.request_geometry=true"}));
+  AgentProcess asker("asker", dir, domain(kDefault, 6), udp({"synthetic.request_geometry=true"}));
   EXPECT_TRUE(eventually(30s, [&] {
     const auto received = asker.read("received.json");
     return received && (*received)["room_geometry"].contains("owner") &&
@@ -197,7 +198,7 @@ TEST(TransportScale, AMegabyteRoomGeometryCrossesUdp) {
 
 TEST(AgentCli, BadConfigExitsTwoAndNamesTheKey) {
   const auto dir = testDir("cli");
-  AgentProcess bad("bad", dir, {"dds.domian_id=3"});
+  AgentProcess bad("bad", dir, 77, {"dds.domian_id=3"});
   EXPECT_EQ(bad.wait(10s), 2);
   std::ifstream log(bad.dir() / "stderr.log");
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
@@ -207,13 +208,13 @@ TEST(AgentCli, BadConfigExitsTwoAndNamesTheKey) {
 TEST(AgentCli, FailedStartExitsThree) {
   const auto dir = testDir("start");
   // An interface that does not exist: DDS cannot start, which is not a config syntax error.
-  AgentProcess bad("bad", dir, {"dds.interfaces=[no-such-interface0]", "dds.domain_id=79"});
+  AgentProcess bad("bad", dir, 79, {"dds.interfaces=[no-such-interface0]"});
   EXPECT_EQ(bad.wait(10s), 3);
 }
 
 TEST(AgentCli, LingerEndsAnAgentCleanly) {
   const auto dir = testDir("linger");
-  AgentProcess agent("solo", dir, {"dds.domain_id=78", "agent.linger_s=1", "synthetic.rooms=2"});
+  AgentProcess agent("solo", dir, 78, {"agent.linger_s=1", "synthetic.rooms=2"});
   EXPECT_EQ(agent.wait(15s), 0);
   const auto stats = agent.read("stats.json");
   ASSERT_TRUE(stats);

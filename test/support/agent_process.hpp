@@ -1,11 +1,8 @@
-// Real agent processes for integration tests: started with posix_spawn, logs to a file, ended
-// by pid (SIGTERM, or SIGKILL to simulate a crash). Header-only; tests only.
+// Real agent processes for integration tests, started by the project's launcher
+// (tools/launch) with the defaults every fleet shares, on the test's own DDS domain; plus
+// polling and scratch-directory helpers. Tests only.
 #pragma once
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -14,111 +11,65 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "tools/launch/fleet.hpp"
 
 namespace sgraphs::test {
 
+// One agent without input (synthetic.* or nothing), running until stopped; started on
+// construction, stopped on destruction.
 class AgentProcess {
  public:
-  // `sets` are --set overrides; output.dir and agent.name are added from `dir` and `name`.
-  AgentProcess(const std::string& name, const std::filesystem::path& dir,
-               std::vector<std::string> sets)
-      : name_(name), dir_(dir / name), sets_(std::move(sets)) {
+  // `sets` are --set overrides after the shared defaults; the agent writes dir/name/.
+  AgentProcess(const std::string& name, const std::filesystem::path& dir, int domain,
+               const std::vector<std::string>& sets)
+      : process_(std::string(SGRAPHS_BIN_DIR) + "/sgraphs-agent", spec(name, dir, domain, sets)) {
     start();
   }
-  ~AgentProcess() { stop(); }
   AgentProcess(const AgentProcess&) = delete;
   AgentProcess& operator=(const AgentProcess&) = delete;
 
   void start() {
-    std::filesystem::create_directories(dir_);
-    std::vector<std::string> args{std::string(SGRAPHS_BIN_DIR) + "/sgraphs-agent",
-                                  "--set", "agent.name=" + name_,
-                                  "--set", "output.dir=" + dir_.string(),
-                                  "--set", "log.file=" + (dir_ / "agent.log").string()};
-    for (const auto& s : sets_) {
-      args.push_back("--set");
-      args.push_back(s);
-    }
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    const std::string out = (dir_ / "stderr.log").string();
-    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, out.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
+    std::string error;
+    if (!process_.start(error)) throw std::runtime_error(error);
   }
-
-  // SIGKILL: a crash, no goodbye on the wire.
-  void kill() {
-    if (pid_ <= 0) return;
-    ::kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    pid_ = -1;
-  }
-
-  // SIGTERM, then SIGKILL after 10 s; returns the exit code (or -1).
-  int stop() {
-    if (pid_ <= 0) return exit_code_;
-    ::kill(pid_, SIGTERM);
-    return wait(std::chrono::seconds(10));
-  }
-
-  // Waits for the process to exit by itself; SIGKILL past the timeout.
-  int wait(std::chrono::seconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (pid_ > 0) {
-      int status = 0;
-      const pid_t r = waitpid(pid_, &status, WNOHANG);
-      if (r == pid_) {
-        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        pid_ = -1;
-        break;
-      }
-      if (std::chrono::steady_clock::now() > deadline) {
-        kill();
-        exit_code_ = -1;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return exit_code_;
-  }
-
-  bool running() const { return pid_ > 0; }
-  const std::string& name() const { return name_; }
-  const std::filesystem::path& dir() const { return dir_; }
+  void kill() { process_.kill(); }  // SIGKILL: a crash, no goodbye on the wire
+  int stop() { return process_.stop(); }
+  int wait(std::chrono::seconds timeout) { return process_.wait(timeout); }
+  bool running() const { return process_.running(); }
+  const std::string& name() const { return process_.name(); }
+  const std::filesystem::path& dir() const { return process_.dir(); }
 
   // A JSON output of the agent (stats.json, received.json), or nullopt if not written yet.
   std::optional<nlohmann::json> read(const std::string& file) const {
-    std::ifstream in(dir_ / file);
+    std::ifstream in(dir() / file);
     if (!in) return std::nullopt;
-    try {
-      return nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception&) {
-      return std::nullopt;
-    }
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded()) return std::nullopt;
+    return j;
   }
 
   std::vector<std::string> peers() const {
     const auto stats = read("stats.json");
-    if (!stats) return {};
+    if (!stats || !stats->contains("peers")) return {};
     return (*stats)["peers"].get<std::vector<std::string>>();
   }
 
  private:
-  std::string name_;
-  std::filesystem::path dir_;
-  std::vector<std::string> sets_;
-  pid_t pid_ = -1;
-  int exit_code_ = -1;
+  static launch::AgentSpec spec(const std::string& name, const std::filesystem::path& dir, int domain,
+                                const std::vector<std::string>& sets) {
+    launch::FleetConfig config;
+    config.out = dir;
+    config.domain_id = domain;
+    config.sets = sets;
+    return launch::fleetAgentSpec(config, name, 0.0);
+  }
+
+  launch::AgentProcess process_;
 };
 
 // Polls `condition` every 100 ms until it holds or `timeout` passes (a bounded loop).
@@ -131,11 +82,9 @@ inline bool eventually(std::chrono::milliseconds timeout, const std::function<bo
   return condition();
 }
 
-inline double unixNow() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+inline double unixNow() { return launch::unixNow(); }
 
-// A fresh directory under the build tree's Testing/ for one test's agents.
+// A fresh directory under the temporary directory for one test's agents.
 inline std::filesystem::path testDir(const std::string& name) {
   auto dir = std::filesystem::temp_directory_path() / ("sgraphs-it-" + name + "-" +
                                                        std::to_string(getpid()));
