@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -167,6 +168,17 @@ TEST_F(LaunchTest, AFleetSharesOneClockAndReportsEachExitCode) {
                          [](const std::string& s) { return s.rfind("input.start_unix_s=", 0) == 0; });
   };
   EXPECT_EQ(clock(a_args), clock(b_args));
+  char expected[64];
+  std::snprintf(expected, sizeof(expected), "input.start_unix_s=%.3f", fleet.startUnixS());
+  EXPECT_EQ(clock(a_args), expected) << "launch.json's start is the agents' own";
+
+  const pid_t first = fleet.agent("a").pid();
+  fs::remove(c.out / "a" / "env.txt");
+  ASSERT_TRUE(fleet.restart("a", error)) << error;
+  ASSERT_TRUE(started(c.out / "a"));
+  EXPECT_NE(fleet.agent("a").pid(), first);
+  EXPECT_EQ(clock(lines(c.out / "a" / "args.txt")), expected) << "a restart keeps the clock";
+
   const auto codes = fleet.wait(300ms);  // b ends by itself, a is stopped at the timeout
   EXPECT_EQ(codes.at("a"), 7);
   EXPECT_EQ(codes.at("b"), 3);

@@ -24,10 +24,11 @@ namespace sgraphs::test {
 // construction, stopped on destruction.
 class AgentProcess {
  public:
-  // `sets` are --set overrides after the shared defaults; the agent writes dir/name/.
+  // `sets` are --set overrides after the shared defaults; the agent writes dir/name/. `prefix`
+  // runs in front of it (e.g. {"ip", "netns", "exec", "ns_a"}).
   AgentProcess(const std::string& name, const std::filesystem::path& dir, int domain,
-               const std::vector<std::string>& sets)
-      : process_(std::string(SGRAPHS_BIN_DIR) + "/sgraphs-agent", spec(name, dir, domain, sets)) {
+               const std::vector<std::string>& sets, const std::vector<std::string>& prefix = {})
+      : process_(std::string(SGRAPHS_BIN_DIR) + "/sgraphs-agent", spec(name, dir, domain, sets, prefix)) {
     start();
   }
   AgentProcess(const AgentProcess&) = delete;
@@ -61,11 +62,13 @@ class AgentProcess {
 
  private:
   static launch::AgentSpec spec(const std::string& name, const std::filesystem::path& dir, int domain,
-                                const std::vector<std::string>& sets) {
+                                const std::vector<std::string>& sets,
+                                const std::vector<std::string>& prefix) {
     launch::FleetConfig config;
     config.out = dir;
     config.domain_id = domain;
     config.sets = sets;
+    config.prefix = prefix;
     return launch::fleetAgentSpec(config, name, 0.0);
   }
 

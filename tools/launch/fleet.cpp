@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <thread>
@@ -56,10 +57,11 @@ Fleet::Fleet(FleetConfig config, const std::vector<std::string>& names)
     : config_(std::move(config)), names_(names) {
   if (config_.domain_id < 0) throw std::invalid_argument("a fleet needs an explicit DDS domain id");
   if (config_.agent_binary.empty()) throw std::invalid_argument("a fleet needs the agent binary");
-  start_unix_s_ = config_.replay.start_unix_s > 0.0
-                      ? config_.replay.start_unix_s
-                      : unixNow() + config_.defaults.start_delay_s +
-                            config_.defaults.start_delay_per_agent_s * static_cast<double>(names.size());
+  const double start = config_.replay.start_unix_s > 0.0
+                           ? config_.replay.start_unix_s
+                           : unixNow() + config_.defaults.start_delay_s +
+                                 config_.defaults.start_delay_per_agent_s * static_cast<double>(names.size());
+  start_unix_s_ = std::round(start * 1000.0) / 1000.0;  // as the agents get it (ms)
   for (const auto& name : names_) {
     if (agents_.count(name)) throw std::invalid_argument("agent '" + name + "' named twice");
     agents_[name] = std::make_unique<AgentProcess>(config_.agent_binary,
@@ -97,6 +99,12 @@ bool Fleet::anyRunning() {
   bool any = false;
   for (auto& [name, agent] : agents_) any = !agent->poll().has_value() || any;
   return any;
+}
+
+bool Fleet::restart(const std::string& name, std::string& error) {
+  AgentProcess& process = agent(name);
+  process.stop();
+  return process.start(error);
 }
 
 AgentProcess& Fleet::agent(const std::string& name) { return *agents_.at(name); }

@@ -62,11 +62,14 @@ class Fleet {
   // Waits until every agent has ended; those past `timeout` are stopped. Exit codes by name.
   std::map<std::string, int> wait(std::chrono::milliseconds timeout);
   std::map<std::string, int> stopAll();
+  // Stops agent `name` if it runs (SIGTERM) and starts it again with the same command; a
+  // crash first is `agent(name).kill()`.
+  bool restart(const std::string& name, std::string& error);
   bool anyRunning();
 
   AgentProcess& agent(const std::string& name);  // throws std::out_of_range
   std::vector<std::string> names() const { return names_; }
-  double startUnixS() const { return start_unix_s_; }
+  double startUnixS() const { return start_unix_s_; }  // input.start_unix_s, to the ms
   const FleetConfig& config() const { return config_; }
 
  private:
