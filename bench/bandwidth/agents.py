@@ -26,6 +26,9 @@ def export_world(scenario, seed, out):
 
 def run_agents(scenario, seed, out, robots, rate, domain, sets=(), timeout_s=1800):
     """Starts one agent per robot on one shared clock; returns (start_unix_s, exit codes)."""
+    if not (bin_dir() / "sgraphs-launch").exists():
+        raise SystemExit(f"no {bin_dir() / 'sgraphs-launch'} (a build dir configured before "
+                         "tools/launch existed: cmake -U SGRAPHS_PARTS build)")
     cmd = [str(bin_dir() / "sgraphs-launch"), "--world", str(out / "world" / "world.yaml"),
            "--scenario", str(scenario), "--seed", str(seed), "--out", str(out),
            "--domain", str(domain), "--rate", str(rate), "--timeout", str(timeout_s),
