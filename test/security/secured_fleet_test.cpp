@@ -16,7 +16,10 @@
 #include "idl/sgraphsPubSubTypes.h"
 #include "test/support/agent_process.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
+#include <sys/wait.h>
 
 namespace sgraphs::test {
 namespace {
@@ -52,13 +55,12 @@ class SecuredFleet : public ::testing::Test {
   }
   // Agent `a` publishing 3 synthetic rooms and 6 planes, secured or not.
   std::unique_ptr<AgentProcess> agentA(int domain, bool secured, const std::string& dir_name) {
-    std::vector<std::string> sets{"dds.domain_id=" + std::to_string(domain), "agent.stats_period_s=0.2",
-                                  "synthetic.rooms=3", "synthetic.planes=6"};
+    std::vector<std::string> sets{"agent.stats_period_s=0.2", "synthetic.rooms=3", "synthetic.planes=6"};
     if (secured) {
       sets.push_back("security.enabled=true");
       sets.push_back("security.dir=" + (pki_ / "fleet").string());
     }
-    return std::make_unique<AgentProcess>("a", dir(dir_name), sets);
+    return std::make_unique<AgentProcess>("a", dir(dir_name), domain, sets);
   }
   static fs::path pki_;
 };
@@ -251,13 +253,13 @@ TEST_F(SecuredFleet, CaptureOfSecuredRunHoldsNoPlaintext) {
     ASSERT_TRUE(capture.started());
     std::vector<std::unique_ptr<AgentProcess>> agents;
     for (const std::string name : {"robot-alpha-7", "robot-bravo-7"}) {
-      std::vector<std::string> sets{"dds.domain_id=" + std::to_string(domain), "dds.shared_memory=false",
-                                    "agent.stats_period_s=0.2", "synthetic.rooms=3", "synthetic.planes=6"};
+      std::vector<std::string> sets{"dds.shared_memory=false", "agent.stats_period_s=0.2", "synthetic.rooms=3",
+                                    "synthetic.planes=6"};
       if (secured) {
         sets.push_back("security.enabled=true");
         sets.push_back("security.dir=" + (pki_ / "fleet").string());
       }
-      agents.push_back(std::make_unique<AgentProcess>(name, run_dir, sets));
+      agents.push_back(std::make_unique<AgentProcess>(name, run_dir, domain, sets));
     }
     EXPECT_TRUE(eventually(15s, [&] {
       return holdsRoomsOf(*agents[0], "robot-bravo-7") && holdsRoomsOf(*agents[1], "robot-alpha-7");
