@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <numeric>
 
-#include <Eigen/LU>
-
 namespace sgraphs::broker {
 namespace {
 
@@ -110,22 +108,15 @@ FusedEstimate fuseHypotheses(const std::vector<MatchHypothesis>& hypotheses,
   for (const std::size_t m : members) {
     if (hypotheses[m].inlier_ratio > hypotheses[ref].inlier_ratio) ref = m;
   }
-  const Isometry3 T_ref = hypotheses[ref].T_self_peer;
-  Matrix6 information = Matrix6::Zero();
-  Vector6 weighted = Vector6::Zero();
+  std::vector<WeightedPose> estimates;
   double score = 0.0;
   for (const std::size_t m : members) {
-    const Matrix6 info = 0.5 * (hypotheses[m].information + hypotheses[m].information.transpose());
-    information += info;
-    weighted += info * logSE3(T_ref.inverse() * hypotheses[m].T_self_peer);
+    estimates.push_back({hypotheses[m].T_self_peer, hypotheses[m].information});
     score += hypotheses[m].inlier_ratio;
   }
-  // A tiny ridge keeps a degenerate direction (unobserved by every member) at the reference.
-  const double ridge = 1e-9 * std::max(1.0, information.diagonal().maxCoeff());
-  information += ridge * Matrix6::Identity();
-  const Eigen::FullPivLU<Matrix6> lu(information);
-  fused.covariance = lu.inverse();
-  fused.T_self_peer = T_ref * expSE3(lu.solve(weighted));
+  const PoseWithCovariance mean = fusePoses(hypotheses[ref].T_self_peer, estimates);
+  fused.T_self_peer = mean.T;
+  fused.covariance = mean.covariance;
   fused.score = score / static_cast<double>(members.size());
   return fused;
 }

@@ -51,6 +51,17 @@ fusion:                  # peers' maps in ours: T_self_peer refined by associate
   room_sigma_m: 0.05     # weight of a room-room factor (both maps' errors)
   plane_sigma_m: 0.03    # weight of a wall-wall factor: offset ...
   plane_sigma_deg: 1.0   # ... and normal
+  room_size_m: 0.6       # a four-wall room is ours when its wall-pair widths agree within this
+  plane_angle_deg: 3.0   # a wall is ours when the normals (corridors: axes) agree within this (deg)
+  plane_distance_m: 0.3  # ... its extent centre is this close to our plane
+  plane_overlap_m: 0.5   # ... and the two walls' extents overlap by at least this
+  huber: 1.0             # robust loss on the whitened residuals (unitless)
+  rounds: 2              # associate and solve this many times
+  iterations: 20         # Ceres iterations per round
+  gravity_aligned: true  # roll and pitch between the maps stay the broker's; floor/ceiling ignored
+  room_walls_only: true  # only the walls of shared rooms refine the alignment
+  chain_min_rooms: 1     # a peer reached through others becomes a direct estimate with this many
+  chain_min_walls: 3     # ... shared rooms and walls
   republish_m: 0.005     # our refined alignment goes out again when it moved more than this
   republish_deg: 0.05    # ... or turned more than this
 

@@ -12,10 +12,10 @@ target_link_libraries(sgraphs_agent_config PUBLIC sgraphs_dds sgraphs_slam sgrap
 sgraphs_warnings(sgraphs_agent_config)
 
 add_library(sgraphs_agent_daemon daemon.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp
-            alignment_graph.cpp
+            publisher.cpp output_writer.cpp
             session.cpp wire.cpp)
 target_link_libraries(sgraphs_agent_daemon PUBLIC sgraphs_agent_config sgraphs_dds sgraphs_slam
-                      sgraphs_broker sgraphs_descriptor sgraphs_sim
+                      sgraphs_broker sgraphs_fusion sgraphs_descriptor sgraphs_sim
                       spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)
 sgraphs_warnings(sgraphs_agent_daemon)
 

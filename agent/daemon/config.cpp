@@ -88,12 +88,23 @@ std::map<std::string, Setter> keyTable(AgentConfig& c) {
       {"publish.descriptor_shift_m", bind(&c.publish.descriptor_shift_m)},
       {"publish.broker_period_s", bind(&c.publish.broker_period_s)},
       {"publish.room_keyframe_voxel_m", bind(&c.publish.room_keyframe_voxel_m)},
-      {"fusion.prior_sigma_m", bind(&c.fusion.refine.prior_sigma_m)},
-      {"fusion.prior_sigma_deg", bind(&c.fusion.refine.prior_sigma_deg)},
-      {"fusion.room_distance_m", bind(&c.fusion.refine.room_distance_m)},
-      {"fusion.room_sigma_m", bind(&c.fusion.refine.room_sigma_m)},
-      {"fusion.plane_sigma_m", bind(&c.fusion.refine.plane_sigma_m)},
-      {"fusion.plane_sigma_deg", bind(&c.fusion.refine.plane_sigma_deg)},
+      {"fusion.prior_sigma_m", bind(&c.fusion.prior_sigma_m)},
+      {"fusion.prior_sigma_deg", bind(&c.fusion.prior_sigma_deg)},
+      {"fusion.room_distance_m", bind(&c.fusion.room_distance_m)},
+      {"fusion.room_size_m", bind(&c.fusion.room_size_m)},
+      {"fusion.plane_angle_deg", bind(&c.fusion.plane_angle_deg)},
+      {"fusion.plane_distance_m", bind(&c.fusion.plane_distance_m)},
+      {"fusion.plane_overlap_m", bind(&c.fusion.plane_overlap_m)},
+      {"fusion.room_sigma_m", bind(&c.fusion.room_sigma_m)},
+      {"fusion.plane_sigma_m", bind(&c.fusion.plane_sigma_m)},
+      {"fusion.plane_sigma_deg", bind(&c.fusion.plane_sigma_deg)},
+      {"fusion.huber", bind(&c.fusion.huber)},
+      {"fusion.rounds", bind(&c.fusion.rounds)},
+      {"fusion.iterations", bind(&c.fusion.iterations)},
+      {"fusion.gravity_aligned", bind(&c.fusion.gravity_aligned)},
+      {"fusion.room_walls_only", bind(&c.fusion.room_walls_only)},
+      {"fusion.chain_min_rooms", bind(&c.fusion.chain_min_rooms)},
+      {"fusion.chain_min_walls", bind(&c.fusion.chain_min_walls)},
       {"fusion.republish_m", bind(&c.fusion.republish_m)},
       {"fusion.republish_deg", bind(&c.fusion.republish_deg)},
       {"slam.keyframe_distance_m", bind(&c.slam.keyframer.min_distance_m)},
@@ -200,14 +211,23 @@ std::string check(const AgentConfig& c) {
   if (c.slam.keyframer.min_distance_m <= 0.0) return "slam.keyframe_distance_m: must be > 0";
   if (c.publish.room_keyframe_voxel_m <= 0.0) return "publish.room_keyframe_voxel_m: must be > 0";
   if (c.slam.planes.voxel_m <= 0.0) return "slam.voxel_m: must be > 0";
-  for (const auto& [key, value] : {std::pair{"fusion.prior_sigma_m", c.fusion.refine.prior_sigma_m},
-                                   std::pair{"fusion.prior_sigma_deg", c.fusion.refine.prior_sigma_deg},
-                                   std::pair{"fusion.room_distance_m", c.fusion.refine.room_distance_m},
-                                   std::pair{"fusion.room_sigma_m", c.fusion.refine.room_sigma_m},
-                                   std::pair{"fusion.plane_sigma_m", c.fusion.refine.plane_sigma_m},
-                                   std::pair{"fusion.plane_sigma_deg", c.fusion.refine.plane_sigma_deg}}) {
+  for (const auto& [key, value] : {std::pair{"fusion.prior_sigma_m", c.fusion.prior_sigma_m},
+                                   std::pair{"fusion.prior_sigma_deg", c.fusion.prior_sigma_deg},
+                                   std::pair{"fusion.room_distance_m", c.fusion.room_distance_m},
+                                   std::pair{"fusion.room_sigma_m", c.fusion.room_sigma_m},
+                                   std::pair{"fusion.plane_sigma_m", c.fusion.plane_sigma_m},
+                                   std::pair{"fusion.plane_sigma_deg", c.fusion.plane_sigma_deg},
+                                   std::pair{"fusion.room_size_m", c.fusion.room_size_m},
+                                   std::pair{"fusion.plane_angle_deg", c.fusion.plane_angle_deg},
+                                   std::pair{"fusion.plane_distance_m", c.fusion.plane_distance_m},
+                                   std::pair{"fusion.huber", c.fusion.huber}}) {
     if (!(value > 0.0)) return std::string(key) + ": must be > 0";
   }
+  if (c.fusion.plane_overlap_m < 0.0) return "fusion.plane_overlap_m: must be >= 0";
+  if (c.fusion.rounds < 1) return "fusion.rounds: must be >= 1";
+  if (c.fusion.iterations < 1) return "fusion.iterations: must be >= 1";
+  if (c.fusion.chain_min_rooms < 1) return "fusion.chain_min_rooms: must be >= 1";
+  if (c.fusion.chain_min_walls < 0) return "fusion.chain_min_walls: must be >= 0";
   if (c.broker.descriptor_threshold <= 0.0 || c.broker.descriptor_threshold >= 1.0) {
     return "broker.descriptor_threshold: must be in (0, 1)";
   }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/slam/peer_alignment.hpp"
+#include "agent/fusion/fusion_config.hpp"
 #include "agent/slam/slam_config.hpp"
 #include "broker/broker_config.hpp"
 #include "common/dds/dds_config.hpp"
@@ -46,13 +46,6 @@ struct PublishSection {
   double broker_period_s = 0.5;    // a broker matching round every this many wall seconds
 };
 
-// Peers' maps in ours (issue 6): the refinement of T_self_peer and when it goes out again.
-struct FusionSection {
-  slam::PeerAlignmentConfig refine;  // prior scale, association gates, factor weights
-  double republish_m = 0.005;        // our refined alignment is published again when it moved
-  double republish_deg = 0.05;       // ... more than this
-};
-
 struct OutputSection {
   std::string dir = "out/agent";  // created if missing
 };
@@ -79,7 +72,7 @@ struct AgentConfig {
   LogSection log;
   SyntheticSection synthetic;
   PublishSection publish;
-  FusionSection fusion;
+  fusion::FusionConfig fusion;
   slam::SlamConfig slam;
   broker::BrokerConfig broker;
 };

@@ -48,7 +48,10 @@ Daemon::Daemon(AgentConfig config)
   transport_ = std::make_unique<Transport>(config_.dds, config_.limits, config_.agent.name, queue_);
   if (config_.input.type != "none") {
     try {
-      session_ = std::make_unique<Session>(config_, *transport_);
+      auto source = config_.input.type == "sim"
+                        ? sim::makeSimSource(config_.input.scenario, config_.input.seed, config_.input.robot)
+                        : sim::makeDatasetSource(config_.input.path);
+      session_ = std::make_unique<Session>(config_, *transport_, std::move(source));
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string("input: ") + e.what());
     }

@@ -1,7 +1,7 @@
-// Alignment graph (issue 6): uncertainty propagation of inverted / composed against Monte
-// Carlo, information-weighted fusion, mutually consistent fused edges and chains found
+// Alignment graph: uncertainty propagation of inverted / composed (common/geometry) against
+// Monte Carlo, information-weighted fusion, mutually consistent fused edges and chains found
 // through the graph, against ground-truth agent poses in a common world frame.
-#include "agent/daemon/alignment_graph.hpp"
+#include "agent/fusion/alignment_graph.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <functional>
 #include <random>
 
-namespace sgraphs::agent {
+namespace sgraphs::fusion {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -45,7 +45,7 @@ Matrix6 correlatedCovariance(const Vector6& sigma, unsigned seed) {
 Isometry3 perturb(const Isometry3& T, const Vector6& xi) { return T * expSE3(xi); }
 
 // Sample covariance of logSE3(mean^-1 * f(samples)) with xi ~ N(0, covariances[k]) each.
-Matrix6 monteCarloCovariance(const std::vector<PoseEstimate>& inputs,
+Matrix6 monteCarloCovariance(const std::vector<PoseWithCovariance>& inputs,
                              const std::function<Isometry3(const std::vector<Isometry3>&)>& f,
                              const Isometry3& mean, int samples, unsigned seed) {
   std::mt19937 rng(seed);
@@ -89,8 +89,8 @@ constexpr double kMonteCarloTolerance = 0.04;
 const Vector6 kSigma = tangent(0.08, 0.05, 0.03, 0.03, 0.02, 0.05);
 
 TEST(AlignmentEstimate, InvertedTwiceIsTheSameEstimate) {
-  const PoseEstimate e{pose(3.0, -2.0, 0.5, 0.1, -0.2, 1.2), correlatedCovariance(kSigma, 1)};
-  const PoseEstimate back = inverted(inverted(e));
+  const PoseWithCovariance e{pose(3.0, -2.0, 0.5, 0.1, -0.2, 1.2), correlatedCovariance(kSigma, 1)};
+  const PoseWithCovariance back = inverted(inverted(e));
   EXPECT_TRUE(back.T.isApprox(e.T, 1e-12));
   EXPECT_LT((back.covariance - e.covariance).norm(), 1e-12 * e.covariance.norm());
   EXPECT_TRUE(inverted(e).T.isApprox(e.T.inverse(), 1e-12));
@@ -98,8 +98,8 @@ TEST(AlignmentEstimate, InvertedTwiceIsTheSameEstimate) {
 
 TEST(AlignmentEstimate, InvertedCovarianceMatchesMonteCarlo) {
   // A large translation makes the [t]x R coupling of the adjoint dominate.
-  const PoseEstimate e{pose(4.0, -3.0, 1.0, 0.05, -0.1, 2.0), correlatedCovariance(kSigma, 2)};
-  const PoseEstimate inverse = inverted(e);
+  const PoseWithCovariance e{pose(4.0, -3.0, 1.0, 0.05, -0.1, 2.0), correlatedCovariance(kSigma, 2)};
+  const PoseWithCovariance inverse = inverted(e);
   const Matrix6 measured = monteCarloCovariance(
       {e}, [](const std::vector<Isometry3>& T) { return T[0].inverse(); }, inverse.T, kSamples, 7);
   expectCovarianceNear(measured, inverse.covariance, kMonteCarloTolerance);
@@ -108,10 +108,10 @@ TEST(AlignmentEstimate, InvertedCovarianceMatchesMonteCarlo) {
 }
 
 TEST(AlignmentEstimate, ComposedCovarianceMatchesMonteCarlo) {
-  const PoseEstimate a{pose(2.0, 1.0, 0.2, 0.02, 0.03, 0.7), correlatedCovariance(kSigma, 3)};
-  const PoseEstimate b{pose(-3.0, 4.0, -0.5, -0.04, 0.01, -1.9),
+  const PoseWithCovariance a{pose(2.0, 1.0, 0.2, 0.02, 0.03, 0.7), correlatedCovariance(kSigma, 3)};
+  const PoseWithCovariance b{pose(-3.0, 4.0, -0.5, -0.04, 0.01, -1.9),
                        correlatedCovariance(tangent(0.04, 0.07, 0.02, 0.02, 0.04, 0.03), 4)};
-  const PoseEstimate ab = composed(a, b);
+  const PoseWithCovariance ab = composed(a, b);
   EXPECT_TRUE(ab.T.isApprox(a.T * b.T, 1e-12));
   const Matrix6 measured = monteCarloCovariance(
       {a, b}, [](const std::vector<Isometry3>& T) { return T[0] * T[1]; }, ab.T, kSamples, 8);
@@ -124,8 +124,8 @@ TEST(AlignmentEstimate, FusedEqualCovariancesIsTheMidpoint) {
   const Vector6 delta = tangent(0.2, -0.1, 0.05, 0.01, 0.02, 0.04);
   const Matrix6 C = correlatedCovariance(kSigma, 5);
   // Two estimates on either side of the truth, by the same tangent step.
-  const PoseEstimate a{perturb(truth, delta), C}, b{perturb(truth, -delta), C};
-  const PoseEstimate f = fused(a, b);
+  const PoseWithCovariance a{perturb(truth, delta), C}, b{perturb(truth, -delta), C};
+  const PoseWithCovariance f = fused(a, b);
   EXPECT_LT(logSE3(truth.inverse() * f.T).norm(), 1e-9);
   EXPECT_LT((f.covariance - 0.5 * C).norm(), 1e-9 * C.norm());
   EXPECT_LT(logSE3(fused(b, a).T.inverse() * f.T).norm(), 1e-9);  // order does not matter
@@ -133,9 +133,9 @@ TEST(AlignmentEstimate, FusedEqualCovariancesIsTheMidpoint) {
 
 TEST(AlignmentEstimate, FusedIsPulledToTheTighterEstimate) {
   const Matrix6 C = correlatedCovariance(kSigma, 6);
-  const PoseEstimate a{pose(1.0, 2.0, 0.0, 0.0, 0.0, 0.3), C};
-  const PoseEstimate b{perturb(a.T, tangent(0.3, -0.2, 0.1, 0.02, -0.01, 0.05)), C / 1e4};
-  const PoseEstimate f = fused(a, b);
+  const PoseWithCovariance a{pose(1.0, 2.0, 0.0, 0.0, 0.0, 0.3), C};
+  const PoseWithCovariance b{perturb(a.T, tangent(0.3, -0.2, 0.1, 0.02, -0.01, 0.05)), C / 1e4};
+  const PoseWithCovariance f = fused(a, b);
   const Vector6 a_to_b = logSE3(a.T.inverse() * b.T);
   // Proportional information (1 : 1e4): the fused tangent step is 1e4 / (1 + 1e4) of a -> b.
   EXPECT_LT((logSE3(a.T.inverse() * f.T) - a_to_b * 1e4 / (1.0 + 1e4)).norm(), 1e-9);
@@ -145,8 +145,8 @@ TEST(AlignmentEstimate, FusedIsPulledToTheTighterEstimate) {
 
 TEST(AlignmentEstimate, FusedWeighsEachDirectionByItsInformation) {
   // a knows x well and y poorly, b the opposite: the fused position takes x from a, y from b.
-  const PoseEstimate a{pose(1.0, 2.0, 0.0, 0, 0, 0), Vector6(tangent(1e-6, 1.0, 1e-2, 1e-4, 1e-4, 1e-4)).asDiagonal()};
-  const PoseEstimate b{pose(1.4, 1.6, 0.0, 0, 0, 0), Vector6(tangent(1.0, 1e-6, 1e-2, 1e-4, 1e-4, 1e-4)).asDiagonal()};
+  const PoseWithCovariance a{pose(1.0, 2.0, 0.0, 0, 0, 0), Vector6(tangent(1e-6, 1.0, 1e-2, 1e-4, 1e-4, 1e-4)).asDiagonal()};
+  const PoseWithCovariance b{pose(1.4, 1.6, 0.0, 0, 0, 0), Vector6(tangent(1.0, 1e-6, 1e-2, 1e-4, 1e-4, 1e-4)).asDiagonal()};
   const Vector3 t = fused(a, b).T.translation();
   EXPECT_NEAR(t.x(), 1.0, 1e-5);
   EXPECT_NEAR(t.y(), 1.6, 1e-5);
@@ -164,7 +164,7 @@ Isometry3 truth(const std::string& a, const std::string& b) { return kWorld.at(a
 
 // The true transform, with a correlated translational covariance and an isotropic rotational
 // one whose trace (the graph's tie-breaker) is `rotation_variance`.
-PoseEstimate truthEstimate(const std::string& from, const std::string& to, double rotation_variance = 1e-4,
+PoseWithCovariance truthEstimate(const std::string& from, const std::string& to, double rotation_variance = 1e-4,
                            unsigned seed = 11) {
   Matrix6 C = Matrix6::Zero();
   C.topLeftCorner<3, 3>() = correlatedCovariance(tangent(0.05, 0.04, 0.03, 0.05, 0.04, 0.03), seed).topLeftCorner<3, 3>();
@@ -190,8 +190,8 @@ TEST_P(AlignmentEdge, BothDirectionsAreExactInversesAndMatchTheTruth) {
   const Vector6 delta = tangent(0.1, -0.05, 0.02, 0.004, -0.003, 0.01);
   const Matrix6 C = correlatedCovariance(kSigma, 12);
   // alpha's estimate is off by +delta, bravo's by -delta (seen from alpha): fused, the truth.
-  const PoseEstimate from_alpha{perturb(truth("alpha", "bravo"), delta), C};
-  const PoseEstimate from_bravo = inverted({perturb(truth("alpha", "bravo"), -delta), C});
+  const PoseWithCovariance from_alpha{perturb(truth("alpha", "bravo"), delta), C};
+  const PoseWithCovariance from_bravo = inverted({perturb(truth("alpha", "bravo"), -delta), C});
   AlignmentGraph graph;
   if (GetParam().second_sorted) graph.set("bravo", "alpha", from_bravo);
   if (GetParam().first_sorted) graph.set("alpha", "bravo", from_alpha);
@@ -228,7 +228,7 @@ TEST(AlignmentGraph, NoEstimateNoEdge) {
 TEST(AlignmentGraph, EraseRemovesOneSidesEstimate) {
   AlignmentGraph graph;
   graph.set("alpha", "bravo", truthEstimate("alpha", "bravo"));
-  const PoseEstimate from_bravo{perturb(truth("bravo", "alpha"), tangent(0.1, 0, 0, 0, 0, 0)), Matrix6::Identity() * 1e-2};
+  const PoseWithCovariance from_bravo{perturb(truth("bravo", "alpha"), tangent(0.1, 0, 0, 0, 0, 0)), Matrix6::Identity() * 1e-2};
   graph.set("bravo", "alpha", from_bravo);
   graph.erase("alpha", "bravo");
   EXPECT_FALSE(graph.estimate("alpha", "bravo"));
@@ -260,7 +260,7 @@ TEST(AlignmentGraph, ChainReachesAPeerThroughAnotherAndUnconnectedAgentsAreAbsen
   EXPECT_LT((T_a_c.translation() - truth("alpha", "charlie").translation()).norm(), 1e-9);
   EXPECT_LT(rotationError(T_a_c, truth("alpha", "charlie")), 1e-9);
   // The chain's uncertainty is the two edges' composed.
-  const PoseEstimate expected = composed(*graph.edge("alpha", "bravo"), *graph.edge("bravo", "charlie"));
+  const PoseWithCovariance expected = composed(*graph.edge("alpha", "bravo"), *graph.edge("bravo", "charlie"));
   EXPECT_LT((to_charlie.T_self_target.covariance - expected.covariance).norm(), 1e-12);
   EXPECT_GT(to_charlie.T_self_target.covariance.trace(), graph.edge("alpha", "bravo")->covariance.trace());
 
@@ -322,7 +322,7 @@ TEST(AlignmentGraph, BothEndsOfAChainAgreeExactly) {
   for (const auto& [from, to] : published) {
     Vector6 xi;
     for (int i = 0; i < 6; ++i) xi[i] = 0.02 * noise(rng);
-    PoseEstimate e = truthEstimate(from, to, 1e-4 * (1 + seed % 4), seed);
+    PoseWithCovariance e = truthEstimate(from, to, 1e-4 * (1 + seed % 4), seed);
     ++seed;
     e.T = perturb(e.T, xi);
     graph.set(from, to, e);
@@ -342,4 +342,4 @@ TEST(AlignmentGraph, BothEndsOfAChainAgreeExactly) {
 }
 
 }  // namespace
-}  // namespace sgraphs::agent
+}  // namespace sgraphs::fusion

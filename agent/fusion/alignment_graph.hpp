@@ -1,4 +1,4 @@
-// Every agent's published alignments, as one graph (issue 6, beyond the paper): agents are
+// Every agent's published alignments, as one graph (beyond the paper): agents are
 // nodes, an edge holds what either side estimated of the transform between them.
 //
 // Mutual consistency: the two estimates of a pair (a's T_a_b and b's T_b_a) are fused by one
@@ -18,40 +18,28 @@
 
 #include "common/geometry.hpp"
 
-namespace sgraphs::agent {
-
-struct PoseEstimate {
-  Isometry3 T = Isometry3::Identity();       // T_from_to
-  Matrix6 covariance = Matrix6::Identity();  // right perturbation (rho, phi)
-};
-
-// The same uncertainty seen from the other end: T^-1 with its right-perturbation covariance.
-PoseEstimate inverted(const PoseEstimate& e);
-// a * b with first-order propagation (both right perturbations).
-PoseEstimate composed(const PoseEstimate& a, const PoseEstimate& b);
-// Information-weighted mean of two estimates of one transform, in the tangent space at `a`.
-PoseEstimate fused(const PoseEstimate& a, const PoseEstimate& b);
+namespace sgraphs::fusion {
 
 struct AlignmentChain {
   std::vector<std::string> agents;  // self ... target
-  PoseEstimate T_self_target;
+  PoseWithCovariance T_self_target;  // composed along the chain
   bool direct() const { return agents.size() == 2; }
 };
 
 class AlignmentGraph {
  public:
   // `from`'s estimate of T_from_to; replaces its previous one.
-  void set(const std::string& from, const std::string& to, const PoseEstimate& estimate);
+  void set(const std::string& from, const std::string& to, const PoseWithCovariance& estimate);
   void erase(const std::string& from, const std::string& to);
-  std::optional<PoseEstimate> estimate(const std::string& from, const std::string& to) const;
+  std::optional<PoseWithCovariance> estimate(const std::string& from, const std::string& to) const;
 
   // The fused edge T_a_b (either or both sides' estimates), if any.
-  std::optional<PoseEstimate> edge(const std::string& a, const std::string& b) const;
+  std::optional<PoseWithCovariance> edge(const std::string& a, const std::string& b) const;
   // Every agent reachable from `self`, with its chain (self excluded).
   std::map<std::string, AlignmentChain> reachable(const std::string& self) const;
 
  private:
-  std::map<std::pair<std::string, std::string>, PoseEstimate> estimates_;
+  std::map<std::pair<std::string, std::string>, PoseWithCovariance> estimates_;
 };
 
-}  // namespace sgraphs::agent
+}  // namespace sgraphs::fusion
