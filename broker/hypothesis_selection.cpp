@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "common/pose_with_covariance.hpp"
+
 namespace sgraphs::broker {
 namespace {
 

@@ -60,7 +60,7 @@ struct FusedEstimate {
   double score = 0.0;  // mean inlier ratio of the members
 };
 
-// The members' information-weighted mean (fusePoses, common/geometry.hpp) in the tangent
+// The members' information-weighted mean (fusePoses, common/pose_with_covariance.hpp) in the tangent
 // space of the best member, with their mean inlier ratio.
 FusedEstimate fuseHypotheses(const std::vector<MatchHypothesis>& hypotheses,
                              const std::vector<std::size_t>& members);

@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/geometry.hpp"
+#include "common/pose_with_covariance.hpp"
 
 namespace sgraphs::fusion {
 

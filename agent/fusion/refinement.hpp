@@ -15,7 +15,7 @@
 #include "agent/fusion/peer_association.hpp"
 #include "agent/fusion/peer_store.hpp"
 #include "agent/slam/graph_types.hpp"
-#include "common/geometry.hpp"
+#include "common/pose_with_covariance.hpp"
 
 namespace sgraphs::fusion {
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -181,6 +182,38 @@ inline Matrix6 diagonalCovariance(double sigma_m, double sigma_deg) {
   Vector6 v;
   v << Vector3::Constant(sigma_m * sigma_m), Vector3::Constant(std::pow(sigma_deg * kDeg, 2));
   return v.asDiagonal();
+}
+
+// The floor as one agent holds it in its map frame, its vertices stamped with its name.
+inline MapLayer agentLayer(const Floor& floor, const std::string& agent, const Isometry3& T_world_map,
+                           const std::vector<int>& rooms, unsigned seed, int (*plane_id)(int), int (*room_id)(int)) {
+  MapLayer layer = expressIn(floor, T_world_map.inverse(), {rooms, {}, 1.0, seed}, plane_id, room_id);
+  for (auto& r : layer.rooms) r.source_agent = agent;
+  for (auto& p : layer.planes) p.source_agent = agent;
+  return layer;
+}
+
+// Three agents' map frames in the world, far apart and turned.
+struct ThreeAgents {
+  Isometry3 T_world_alpha = makePose(2.0, -1.0, 0.3, 10.0 * kDeg);
+  Isometry3 T_world_bravo = makePose(7.0, 9.0, -0.2, 100.0 * kDeg);
+  Isometry3 T_world_charlie = makePose(-3.0, 4.0, 0.1, -60.0 * kDeg);
+};
+
+// How many rooms of `rooms` (in the map frame T_world_map^-1) stand at each world room: same
+// kind, centres within 0.15 m. The last entry counts rooms that stand at none.
+inline std::vector<int> worldRoomCounts(const Floor& floor, const Isometry3& T_world_map,
+                                        const std::vector<Room>& rooms) {
+  std::vector<int> count(floor.rooms.size() + 1, 0);
+  for (const auto& room : rooms) {
+    int at = static_cast<int>(floor.rooms.size());
+    for (int r = 0; r < static_cast<int>(floor.rooms.size()); ++r) {
+      const Vector3 truth = T_world_map.inverse() * floor.rooms[r].centre;
+      if (room.kind == floor.rooms[r].kind && (truth - room.centre_map).head<2>().norm() < 0.15) at = r;
+    }
+    ++count[at];
+  }
+  return count;
 }
 
 }  // namespace sgraphs::fusion::testing
