@@ -116,7 +116,8 @@ FusedEstimate fuseHypotheses(const std::vector<MatchHypothesis>& hypotheses,
     estimates.push_back({hypotheses[m].T_self_peer, hypotheses[m].information});
     score += hypotheses[m].inlier_ratio;
   }
-  const PoseWithCovariance mean = fusePoses(hypotheses[ref].T_self_peer, estimates);
+  // A tiny ridge keeps a direction no member observes (a corridor's axis) at the reference.
+  const PoseWithCovariance mean = fusePoses(hypotheses[ref].T_self_peer, estimates, 1e-9);
   fused.T_self_peer = mean.T;
   fused.covariance = mean.covariance;
   fused.score = score / static_cast<double>(members.size());

@@ -20,7 +20,8 @@ PoseWithCovariance composed(const PoseWithCovariance& a, const PoseWithCovarianc
   return {a.T * b.T, symmetric(ad * a.covariance * ad.transpose() + b.covariance)};
 }
 
-PoseWithCovariance fusePoses(const Isometry3& T_reference, const std::vector<WeightedPose>& estimates) {
+PoseWithCovariance fusePoses(const Isometry3& T_reference, const std::vector<WeightedPose>& estimates,
+                             double ridge) {
   Matrix6 information = Matrix6::Zero();
   Vector6 weighted = Vector6::Zero();
   const Isometry3 reference_inverse = T_reference.inverse();
@@ -29,8 +30,7 @@ PoseWithCovariance fusePoses(const Isometry3& T_reference, const std::vector<Wei
     information += info;
     weighted += info * logSE3(reference_inverse * e.T);
   }
-  const double ridge = 1e-9 * std::max(1.0, information.diagonal().maxCoeff());
-  information += ridge * Matrix6::Identity();
+  information += ridge * std::max(1.0, information.diagonal().maxCoeff()) * Matrix6::Identity();
   const Eigen::FullPivLU<Matrix6> lu(information);
   return {T_reference * expSE3(lu.solve(weighted)), symmetric(lu.inverse())};
 }

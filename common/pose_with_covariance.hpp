@@ -32,9 +32,11 @@ struct WeightedPose {
 
 // Information-weighted mean of estimates of one transform: one Gauss-Newton step in the tangent
 // space at T_reference, xi = (sum Lambda_k)^-1 sum Lambda_k log(T_reference^-1 T_k), and
-// T = T_reference exp(xi) with covariance (sum Lambda_k)^-1. A tiny ridge keeps a direction
-// no estimate observes at the reference.
-PoseWithCovariance fusePoses(const Isometry3& T_reference, const std::vector<WeightedPose>& estimates);
+// T = T_reference exp(xi) with covariance (sum Lambda_k)^-1. `ridge` (a fraction of the largest
+// diagonal entry of the summed information, at least 1) is added to its diagonal, so that a
+// direction no estimate observes stays at the reference; 0 when every estimate is full rank.
+PoseWithCovariance fusePoses(const Isometry3& T_reference, const std::vector<WeightedPose>& estimates,
+                             double ridge = 0.0);
 // The two-estimate case, in the tangent space at `a`; `a` unchanged if either covariance is
 // not invertible.
 PoseWithCovariance fused(const PoseWithCovariance& a, const PoseWithCovariance& b);

@@ -193,7 +193,7 @@ void Session::onAlignment(const msg::Alignment& s) {
 
 void Session::onPeerLeft(const std::string& peer) {
   fusion_.peerLeft(peer, robot_time_s_);
-  spdlog::info("peer {} left at robot time {:.1f} s: its imported rooms stay in our map", peer, robot_time_s_);
+  spdlog::debug("peer {} left at robot time {:.1f} s: its imported rooms stay in our map", peer, robot_time_s_);
 }
 
 void Session::onGeometryRequest(const msg::GeometryRequest& s) {

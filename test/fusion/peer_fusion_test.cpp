@@ -42,13 +42,13 @@ class PeerFusionTest : public ::testing::Test, protected ThreeAgents {
     a.revision = 1;
     return a;
   }
-  // Bravo aligned by the broker (0.2 m and 2 deg off), bravo's estimate of charlie (true), all
-  // vertices received.
+  // Bravo aligned by the broker (5 cm and 0.4 deg off: within the scaled prior's sigmas), bravo's
+  // estimate of charlie (true), all vertices received.
   FusionUpdate alignAll() {
     receive(bravo);
     receive(charlie);
     fusion.addBrokerAlignment(
-        alignment("alpha", "bravo", makePose(0.15, -0.12, 0.0, 2.0 * kDeg) * truth(T_world_alpha, T_world_bravo)), 5.0);
+        alignment("alpha", "bravo", makePose(0.04, -0.03, 0.0, 0.4 * kDeg) * truth(T_world_alpha, T_world_bravo)), 5.0);
     EXPECT_TRUE(fusion.addPublishedAlignment(
         alignment("bravo", "charlie", truth(T_world_bravo, T_world_charlie), 0.01)));
     return fusion.update(alpha.rooms, alpha.planes, 6.0);
@@ -78,7 +78,7 @@ TEST_F(PeerFusionTest, RefinesTheBrokersAlignmentAndPublishesIt) {
   EXPECT_EQ(own.peer, "bravo");
   EXPECT_EQ(own.revision, 1u);
   EXPECT_DOUBLE_EQ(own.score, 0.8);
-  expectNear(own.T_self_peer, truth(T_world_alpha, T_world_bravo), 0.03, 0.2);
+  expectNear(own.T_self_peer, truth(T_world_alpha, T_world_bravo), 0.02, 0.15);  // the prior: 5 cm, 0.4 deg
   const PeerLink& link = fusion.peers().at("bravo");
   EXPECT_EQ(link.own_rooms_associated, 2u);  // R1 and the corridor
   EXPECT_DOUBLE_EQ(link.broker_found_s, 5.0);
@@ -92,7 +92,7 @@ TEST_F(PeerFusionTest, ReachesAPeerThroughAnotherAndHoldsEveryRoomOnce) {
   const PeerLink& charlie_link = fusion.peers().at("charlie");
   ASSERT_TRUE(charlie_link.chain);
   EXPECT_EQ(charlie_link.chain->agents, (std::vector<std::string>{"alpha", "bravo", "charlie"}));
-  expectNear(charlie_link.chain->T_self_target.T, truth(T_world_alpha, T_world_charlie), 0.05, 0.3);
+  expectNear(charlie_link.chain->T_self_target.T, truth(T_world_alpha, T_world_charlie), 0.04, 0.15);
   EXPECT_FALSE(charlie_link.own);  // our maps share no room with charlie's: nothing to check it with
   expectEveryWorldRoomOnce(fusion.withImports(ownMap()));
   EXPECT_EQ(fusion.linkedPeers(), (std::vector<std::string>{"bravo", "charlie"}));
