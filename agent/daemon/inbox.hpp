@@ -1,5 +1,5 @@
-// Where validated peer samples go. The Graph Broker implements it (issue 5); until then, and
-// for transport tests, RecordingInbox keeps the latest sample per key and writes received.json.
+// Where validated peer samples go: the Session (input.type sim | dataset); for bare peers and
+// transport tests, RecordingInbox keeps the latest sample per key and writes received.json.
 #pragma once
 
 #include <map>
@@ -18,6 +18,7 @@ class Inbox {
   virtual void onPlaneVertex(const msg::PlaneVertex& sample) = 0;
   virtual void onRoomGeometry(const msg::RoomGeometry& sample) = 0;
   virtual void onAlignment(const msg::Alignment& sample) = 0;
+  // The peer's liveliness was lost (PeerTable): it may come back with a new incarnation.
   virtual void onPeerLeft(const std::string& peer) = 0;
 };
 
