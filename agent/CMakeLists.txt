@@ -1,4 +1,6 @@
-# agent/slam: the S-Graph pipeline (pure core). agent/daemon: the sgraphs-agent daemon.
+# agent/input: what an agent consumes (SensorSource). agent/slam: the S-Graph pipeline (pure
+# core). agent/daemon: the sgraphs-agent daemon.
+add_subdirectory(input)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slam/CMakeLists.txt)
   add_subdirectory(slam)
 endif()

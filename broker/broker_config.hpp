@@ -1,10 +1,11 @@
-// Configuration of the Graph Broker, one struct with defaults and units (parsed from the
-// agent YAML by the daemon, built in code by tests).
+// Configuration of the Graph Broker, one struct with defaults and units (set from the agent
+// YAML by the daemon's key table, agent/daemon/config_keys.cpp; built in code by tests).
 #pragma once
 
 #include <cstddef>
 #include <string>
 
+#include "broker/hypothesis_selection.hpp"
 #include "common/descriptor/scan_context.hpp"
 #include "common/registration/vgicp.hpp"
 
@@ -37,8 +38,8 @@ struct BrokerConfig {
 
   // Descriptor (DESIGN §6).
   ScanContextConfig descriptor;          // grid, radius fitted to rooms
-  double descriptor_threshold = 0.13;    // accept SC distance below this (same room: <= 0.12
-                                         // on real and simulated data; others >= 0.14)
+  double descriptor_threshold = 0.13;    // accept SC distance below this (broker/README.md
+                                         // has the distances it separates)
   int candidates_per_room = 5;           // ring-key neighbours examined per peer room
   double max_size_difference_m = 1.0;    // room extents (sorted) must agree within this (m)
   double square_tolerance_m = 0.6;       // |size_x - size_y| below this: try +-90 deg too (m)
@@ -51,8 +52,7 @@ struct BrokerConfig {
   int max_geometry_requests = 3;            // per peer room revision
   // A peer room's geometry is asked for again at a new descriptor revision only when the
   // revision is this much newer (robot time) than the geometry we hold; else the held one
-  // serves the new revision's candidates (large_floor: the same room was asked for three
-  // times within a second of wall time, one per revision).
+  // serves the new revision's candidates (a growing room gets revisions in quick succession).
   double geometry_refresh_s = 20.0;
   // Every reader gets every answer (DDS sends it to all matched readers, or once to the group),
   // so one answer per room revision serves every peer that asks within this window (s of the
@@ -61,18 +61,14 @@ struct BrokerConfig {
 
   // Match validation (paper §III-C).
   RoomRegistrationConfig registration;
-  double max_fitness = 0.5;               // d_t: mean Mahalanobis term of the fine VGICP
-                                          // (0.07-0.10 right or wrong: a sanity bound)
-  // Peer points within 20 cm of our geometry. Same room, both walked through: 0.97-0.99 in
-  // the sim; a different room of the same size and furniture count: <= 0.69.
+  double max_fitness = 0.5;               // d_t: mean Mahalanobis term of the fine VGICP (a
+                                          // sanity bound: it hardly separates right from wrong)
+  // Peer points within the fine correspondence distance of our geometry.
   double min_inlier_ratio = 0.85;
   // Containment: the same room seen by two robots is, in at least one direction, covered by
   // the other's keyframe (the robot that saw less saw a part of what the other saw), so
-  // max(forward, reverse) inlier ratio is high (sim: 0.97-1.00; office_4 demo, agents'
-  // S-Graph keyframes: forward 0.875 / 0.919 on one side, 0.995 / 0.998 on the other). Two
-  // look-alike rooms (office_4's half-turn images: same walls and doors, other furniture)
-  // leave each other's furniture unmatched both ways: 0.83-0.89 (sim and demo). Four-wall
-  // rooms only.
+  // max(forward, reverse) inlier ratio is high; two look-alike rooms (same walls and doors,
+  // other furniture) leave each other's furniture unmatched both ways. Four-wall rooms only.
   double min_containment_ratio = 0.95;
   double max_centre_offset_m = 1.5;       // |t| of T_selfroom_peerroom: centres estimated by
                                           // both agents cannot be farther apart (m)
@@ -86,19 +82,14 @@ struct BrokerConfig {
   double yaw_clear_winner_outlier_factor = 2.0;
   double yaw_clear_winner_gap = 0.02;
 
-  // Consistency between matches (PCM-like).
-  double consistency_translation_m = 0.3;  // two T_self_peer agree within this (m) ...
-  double consistency_rotation_deg = 3.0;   // ... and this (deg)
-  double distinct_factor = 3.0;            // hypotheses farther than factor x tolerance compete
-  int min_support = 1;                     // room matches needed to accept
-  double runner_up_ratio = 0.5;            // accept only if a competing hypothesis has support
-                                           // < ratio x the best's (1 vs 1, 3 vs 2: refused)
-  // Repeated structure: a room whose descriptor matches another room of the same agent (same
-  // kind and size) is a twin. A set with a twin needs this support and no rival at all.
-  int min_support_repetitive = 2;
+  // Consistency between matches (PCM-like): tolerances, support, rivals. Also the tolerance
+  // under which two yaw hypotheses of one pair, or a new and a published alignment, agree.
+  // A room whose descriptor matches another room of the same agent (same kind and size) is a
+  // twin; a set with a twin needs min_support_repetitive and no rival at all.
+  ConsistencyConfig consistency;
   // Uniqueness can only be judged against more than one room: before both agents have this
-  // many four-wall rooms, nothing is accepted (two robots' first rooms in a corridor of identical rooms
-  // match each other perfectly).
+  // many four-wall rooms, nothing is accepted (two robots' first rooms in a corridor of
+  // identical rooms match each other perfectly).
   int min_rooms_each = 2;
 
   std::size_t max_rejected_kept = 2000;  // rejected() keeps about this many recent records

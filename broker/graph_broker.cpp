@@ -11,13 +11,6 @@
 namespace sgraphs::broker {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
-
-ConsistencyConfig consistencyOf(const BrokerConfig& c) {
-  return {c.consistency_translation_m, c.consistency_rotation_deg * kDegToRad, c.distinct_factor,
-          c.min_support, c.runner_up_ratio, c.min_support_repetitive};
-}
-
 ScanContextLimits limitsOf(const BrokerConfig& c) {
   ScanContextLimits limits;
   limits.rings = c.descriptor.rings;
@@ -309,85 +302,21 @@ void GraphBroker::validatePair(const std::string& peer_name, Peer& peer, const R
   candidate.validated = true;
   const OwnEntry& own = own_.at(pair.self_room);
   const PeerRoom& room = peer.rooms.at(pair.peer_room);
-  const auto yaws = yawHypotheses(candidate.match.yaw_rad, own.room.kind, own.room.size_m, config_);
-
-  std::vector<RoomRegistration> passed;
-  for (const double yaw : yaws) {
-    RoomRegistration reg = registerRooms(own.target, room.source, yaw, config_);
-    ++stats_.room_registrations;
-    auto values = std::vector<std::pair<std::string, double>>{
-        {"descriptor_distance", candidate.match.distance},
-        {"yaw_guess_deg", yaw / kDegToRad},
-        {"fitness", reg.result.fitness},
-        {"inlier_ratio", reg.result.inlier_ratio},
-        {"translation_eigen_ratio", reg.translation_eigen_ratio}};
-    // Four-wall rooms only: two robots see different stretches of one long corridor, and
-    // corridor matches refine but never decide.
-    if (reg.passed && own.room.kind == RoomKind::kFourWall &&
-        reg.result.inlier_ratio < config_.min_containment_ratio) {
-      // Neither room keyframe is (nearly) contained in the other: two look-alike rooms.
-      const double reverse = reverseInlierRatio(room.source, own.room.points_room,
-                                                reg.result.T_target_source,
-                                                config_.registration);
-      if (reverse < config_.min_containment_ratio) {
-        reg.passed = false;
-        reg.reason = "containment";
-        values.push_back({"reverse_inlier_ratio", reverse});
-      }
-    }
-    if (!reg.passed) {
-      reject(out, {peer_name, pair.self_room, pair.peer_room, reg.reason, values});
-      continue;
-    }
-    // Two guesses that converged to the same transform are one hypothesis.
-    const auto same = std::find_if(passed.begin(), passed.end(), [&](const RoomRegistration& p) {
-      return transformsAgree(p.result.T_target_source, reg.result.T_target_source,
-                             config_.consistency_translation_m,
-                             config_.consistency_rotation_deg * kDegToRad);
-    });
-    if (same == passed.end()) {
-      passed.push_back(std::move(reg));
-    } else if (reg.result.inlier_ratio > same->result.inlier_ratio) {
-      *same = std::move(reg);
-    }
+  PairValidation validation = validateRoomPair(own.room, own.target, room.descriptor, room.source,
+                                               candidate.match, config_);
+  stats_.room_registrations += validation.registrations;
+  for (RejectedCandidate& rejection : validation.rejected) {
+    rejection.peer = peer_name;
+    reject(out, std::move(rejection));
   }
-  std::sort(passed.begin(), passed.end(), [](const RoomRegistration& a, const RoomRegistration& b) {
-    return a.result.inlier_ratio > b.result.inlier_ratio;
-  });
-  // A clear winner among the yaws of one pair stands alone; otherwise all stay, and compete
-  // in the consistency stage (where they refuse each other).
-  const auto clearWinner = [&] {
-    const double best = passed[0].result.inlier_ratio, second = passed[1].result.inlier_ratio;
-    return best - second >= config_.yaw_clear_winner_gap &&
-           1.0 - second >= config_.yaw_clear_winner_outlier_factor * (1.0 - best);
-  };
-  if (passed.size() > 1 && clearWinner()) {
-    for (std::size_t i = 1; i < passed.size(); ++i) {
-      reject(out, {peer_name, pair.self_room, pair.peer_room, "yaw_runner_up",
-                   {{"inlier_ratio", passed[i].result.inlier_ratio},
-                    {"winner_inlier_ratio", passed[0].result.inlier_ratio}}});
-    }
-    passed.resize(1);
-  }
-  for (const RoomRegistration& reg : passed) {
-    MatchHypothesis h;
-    h.rooms = pair;
-    h.yaw_guess_rad = reg.yaw_guess_rad;
-    h.T_self_peer =
-        own.room.T_map_room * reg.result.T_target_source * room.descriptor.T_map_room.inverse();
-    h.information = informationOfAlignment(reg.result.H, room.descriptor.T_map_room);
-    h.descriptor_distance = candidate.match.distance;
-    h.fitness = reg.result.fitness;
-    h.inlier_ratio = reg.result.inlier_ratio;
-    h.four_wall = own.room.kind == RoomKind::kFourWall;
-    peer.hypotheses.push_back(h);
+  for (MatchHypothesis& h : validation.hypotheses) {
+    peer.hypotheses.push_back(std::move(h));
     peer.hypotheses_changed = true;
     ++stats_.hypotheses;
   }
 }
 
 void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
-  const ConsistencyConfig consistency = consistencyOf(config_);
   for (auto& [name, peer] : peers_) {
     if (!peer.hypotheses_changed) continue;
     peer.hypotheses_changed = false;
@@ -396,7 +325,7 @@ void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
     for (MatchHypothesis& h : peer.hypotheses) {
       h.has_twin = own_twins_.count(h.rooms.self_room) != 0 || peer.twins.count(h.rooms.peer_room) != 0;
     }
-    Selection selection = selectConsistentSet(peer.hypotheses, consistency);
+    Selection selection = selectConsistentSet(peer.hypotheses, config_.consistency);
     const auto min_rooms = static_cast<std::size_t>(std::max(config_.min_rooms_each, 1));
     const auto own_rooms = std::count_if(own_.begin(), own_.end(), [](const auto& e) {
       return e.second.room.kind == RoomKind::kFourWall;
@@ -424,8 +353,7 @@ void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
     std::sort(rooms.begin(), rooms.end());
     if (peer.alignment) {
       if (!transformsAgree(peer.alignment->T_self_peer, fused.T_self_peer,
-                           config_.consistency_translation_m,
-                           config_.consistency_rotation_deg * kDegToRad)) {
+                           config_.consistency.translation_m, config_.consistency.rotation_rad)) {
         ++stats_.alignment_conflicts;  // keep the published one; never jump to another
         continue;
       }
@@ -460,10 +388,6 @@ std::optional<Alignment> GraphBroker::alignment(const std::string& peer) const {
   if (it == peers_.end()) return std::nullopt;
   return it->second.alignment;
 }
-
-}  // namespace sgraphs::broker
-
-namespace sgraphs::broker {
 
 std::vector<MatchHypothesis> GraphBroker::hypotheses(const std::string& peer) const {
   const auto it = peers_.find(peer);

@@ -88,4 +88,81 @@ RoomRegistration registerRooms(const RoomTarget& target, const PreparedCloud& so
   return out;
 }
 
+PairValidation validateRoomPair(const OwnRoom& own, const RoomTarget& target,
+                                const PeerRoomDescriptor& peer, const PreparedCloud& peer_source,
+                                const ScanContextMatch& match, const BrokerConfig& config) {
+  PairValidation out;
+  const RoomPair pair{own.room_id, peer.room_id};
+  const double agree_m = config.consistency.translation_m;
+  const double agree_rad = config.consistency.rotation_rad;
+  std::vector<RoomRegistration> passed;
+  for (const double yaw : yawHypotheses(match.yaw_rad, own.kind, own.size_m, config)) {
+    RoomRegistration reg = registerRooms(target, peer_source, yaw, config);
+    ++out.registrations;
+    auto values = std::vector<std::pair<std::string, double>>{
+        {"descriptor_distance", match.distance},
+        {"yaw_guess_deg", yaw / kDegToRad},
+        {"fitness", reg.result.fitness},
+        {"inlier_ratio", reg.result.inlier_ratio},
+        {"translation_eigen_ratio", reg.translation_eigen_ratio}};
+    // Four-wall rooms only: two robots see different stretches of one long corridor, and
+    // corridor matches refine but never decide.
+    if (reg.passed && own.kind == RoomKind::kFourWall &&
+        reg.result.inlier_ratio < config.min_containment_ratio) {
+      // Neither room keyframe is (nearly) contained in the other: two look-alike rooms.
+      const double reverse = reverseInlierRatio(peer_source, own.points_room,
+                                                reg.result.T_target_source, config.registration);
+      if (reverse < config.min_containment_ratio) {
+        reg.passed = false;
+        reg.reason = "containment";
+        values.push_back({"reverse_inlier_ratio", reverse});
+      }
+    }
+    if (!reg.passed) {
+      out.rejected.push_back({peer.agent, pair.self_room, pair.peer_room, reg.reason, values});
+      continue;
+    }
+    // Two guesses that converged to the same transform are one hypothesis.
+    const auto same = std::find_if(passed.begin(), passed.end(), [&](const RoomRegistration& p) {
+      return transformsAgree(p.result.T_target_source, reg.result.T_target_source, agree_m, agree_rad);
+    });
+    if (same == passed.end()) {
+      passed.push_back(std::move(reg));
+    } else if (reg.result.inlier_ratio > same->result.inlier_ratio) {
+      *same = std::move(reg);
+    }
+  }
+  std::sort(passed.begin(), passed.end(), [](const RoomRegistration& a, const RoomRegistration& b) {
+    return a.result.inlier_ratio > b.result.inlier_ratio;
+  });
+  // A clear winner among the yaws of one pair stands alone; otherwise all stay, and compete
+  // in the consistency stage (where they refuse each other).
+  const auto clearWinner = [&] {
+    const double best = passed[0].result.inlier_ratio, second = passed[1].result.inlier_ratio;
+    return best - second >= config.yaw_clear_winner_gap &&
+           1.0 - second >= config.yaw_clear_winner_outlier_factor * (1.0 - best);
+  };
+  if (passed.size() > 1 && clearWinner()) {
+    for (std::size_t i = 1; i < passed.size(); ++i) {
+      out.rejected.push_back({peer.agent, pair.self_room, pair.peer_room, "yaw_runner_up",
+                              {{"inlier_ratio", passed[i].result.inlier_ratio},
+                               {"winner_inlier_ratio", passed[0].result.inlier_ratio}}});
+    }
+    passed.resize(1);
+  }
+  for (const RoomRegistration& reg : passed) {
+    MatchHypothesis h;
+    h.rooms = pair;
+    h.yaw_guess_rad = reg.yaw_guess_rad;
+    h.T_self_peer = own.T_map_room * reg.result.T_target_source * peer.T_map_room.inverse();
+    h.information = informationOfAlignment(reg.result.H, peer.T_map_room);
+    h.descriptor_distance = match.distance;
+    h.fitness = reg.result.fitness;
+    h.inlier_ratio = reg.result.inlier_ratio;
+    h.four_wall = own.kind == RoomKind::kFourWall;
+    out.hypotheses.push_back(h);
+  }
+  return out;
+}
+
 }  // namespace sgraphs::broker

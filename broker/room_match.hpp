@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "broker/broker_config.hpp"
+#include "broker/hypothesis_selection.hpp"
 #include "broker/types.hpp"
 #include "common/registration/gaussian_voxel_map.hpp"
 #include "common/registration/vgicp.hpp"
@@ -46,5 +47,18 @@ double reverseInlierRatio(const PreparedCloud& peer_room, const PointCloud& poin
 
 RoomRegistration registerRooms(const RoomTarget& target, const PreparedCloud& source,
                                double yaw_guess_rad, const BrokerConfig& config);
+
+// One candidate pair validated from every yaw hypothesis: each registration that passes (and,
+// for four-wall rooms, in which one room keyframe is nearly contained in the other) is a room
+// match; guesses that converged to one transform count once, and a clear winner among the
+// yaws stands alone. The others compete in the consistency stage.
+struct PairValidation {
+  std::vector<MatchHypothesis> hypotheses;  // T_self_peer with its information, per match
+  std::vector<RejectedCandidate> rejected;  // failed or outright-beaten yaws, with figures
+  std::size_t registrations = 0;            // VGICP runs
+};
+PairValidation validateRoomPair(const OwnRoom& own, const RoomTarget& target,
+                                const PeerRoomDescriptor& peer, const PreparedCloud& peer_source,
+                                const ScanContextMatch& match, const BrokerConfig& config);
 
 }  // namespace sgraphs::broker

@@ -1,4 +1,5 @@
-# sgraphs_sim: simulated buildings, LiDAR, robots and ground truth (needs only common/).
+# sgraphs_sim: simulated buildings, LiDAR, robots and ground truth (needs common/ and the
+# agent's input interface, agent/input/sensor_source.hpp, which its sources implement).
 add_library(sgraphs_sim
   scenario.cpp
   building.cpp
@@ -12,7 +13,7 @@ add_library(sgraphs_sim
   sensor_sources.cpp
   export.cpp
   svg.cpp)
-target_link_libraries(sgraphs_sim PUBLIC sgraphs_common yaml-cpp)
+target_link_libraries(sgraphs_sim PUBLIC sgraphs_common sgraphs_agent_input yaml-cpp)
 # Scenario NAMEs resolve under the source tree by default (or $SGRAPHS_SCENARIO_DIR).
 target_compile_definitions(sgraphs_sim PRIVATE SGRAPHS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SGRAPHS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -4,13 +4,15 @@
 
 #include "sim/dataset_io.hpp"
 #include "sim/ground_truth.hpp"
-#include "sim/sensor_source.hpp"
+#include "sim/sensor_sources.hpp"
 #include "sim/simulation.hpp"
 
 namespace sgraphs::sim {
 namespace {
 
 namespace fs = std::filesystem;
+using input::SensorFrame;
+using input::SensorSource;
 
 class SimSource final : public SensorSource {
  public:
@@ -91,8 +93,8 @@ class DatasetSource final : public SensorSource {
 
 }  // namespace
 
-std::unique_ptr<SensorSource> makeSimSource(const std::string& scenario_name_or_file, std::uint64_t seed,
-                                            const std::string& robot) {
+std::unique_ptr<SensorSource> makeSimSource(const std::string& scenario_name_or_file,
+                                            std::uint64_t seed, const std::string& robot) {
   return std::make_unique<SimSource>(scenario_name_or_file, seed, robot);
 }
 

@@ -1,232 +1,243 @@
 #include "agent/daemon/config.hpp"
 
-#include <arpa/inet.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
-#include <functional>
 #include <map>
-#include <set>
 #include <sstream>
+
+#include "agent/daemon/config_keys.hpp"
 
 namespace sgraphs::agent {
 
 namespace {
 
-// One entry per config key: how to read a YAML node into its field. A setter returns "" on
-// success or what was wrong with the value.
-using Setter = std::function<std::string(const YAML::Node&)>;
+constexpr double kDegToRad = M_PI / 180.0;
 
-template <class T>
-std::string typeName();
-template <> std::string typeName<bool>() { return "a boolean"; }
-template <> std::string typeName<int>() { return "an integer"; }
-template <> std::string typeName<std::uint32_t>() { return "a non-negative integer"; }
-template <> std::string typeName<std::uint64_t>() { return "a non-negative integer"; }
-template <> std::string typeName<double>() { return "a number"; }
-template <> std::string typeName<std::string>() { return "a string"; }
-template <> std::string typeName<std::vector<std::string>>() { return "a list of strings"; }
-
-template <class T>
-Setter bind(T* field) {
-  return [field](const YAML::Node& node) -> std::string {
-    try {
-      if constexpr (std::is_same_v<T, std::vector<std::string>>) {
-        if (node.IsNull()) {
-          field->clear();
-          return "";
-        }
-        if (!node.IsSequence()) return "expected " + typeName<T>();
-        std::vector<std::string> values;
-        for (const auto& item : node) {
-          if (!item.IsScalar()) return "expected " + typeName<T>();
-          values.push_back(item.as<std::string>());
-        }
-        *field = values;
-      } else if constexpr (std::is_same_v<T, std::string>) {
-        if (node.IsNull()) {
-          field->clear();
-          return "";
-        }
-        if (!node.IsScalar()) return "expected " + typeName<T>();
-        *field = node.as<std::string>();
-      } else {
-        if (!node.IsScalar()) return "expected " + typeName<T>();
-        // yaml-cpp converts "-1" to uint64 by wrapping; reject negatives explicitly.
-        if constexpr (std::is_unsigned_v<T>) {
-          if (!node.Scalar().empty() && node.Scalar()[0] == '-') {
-            return "expected " + typeName<T>() + ", got '" + node.Scalar() + "'";
-          }
-        }
-        *field = node.as<T>();
-      }
-    } catch (const YAML::Exception&) {
-      return "expected " + typeName<T>() + ", got '" + (node.IsScalar() ? node.Scalar() : "?") + "'";
-    }
-    return "";
-  };
+const std::vector<std::pair<VoxelSearch, std::string>>& voxelSearchNames() {
+  static const std::vector<std::pair<VoxelSearch, std::string>> names{
+      {VoxelSearch::kDirect1, "direct1"}, {VoxelSearch::kDirect7, "direct7"},
+      {VoxelSearch::kDirect27, "direct27"}};
+  return names;
 }
 
-std::map<std::string, Setter> keyTable(AgentConfig& c) {
-  return {
-      {"agent.name", bind(&c.agent.name)},
-      {"agent.linger_s", bind(&c.agent.linger_s)},
-      {"agent.status_period_s", bind(&c.agent.status_period_s)},
-      {"agent.stats_period_s", bind(&c.agent.stats_period_s)},
-      {"input.type", bind(&c.input.type)},
-      {"input.scenario", bind(&c.input.scenario)},
-      {"input.seed", bind(&c.input.seed)},
-      {"input.robot", bind(&c.input.robot)},
-      {"input.path", bind(&c.input.path)},
-      {"input.rate", bind(&c.input.rate)},
-      {"input.start_unix_s", bind(&c.input.start_unix_s)},
-      {"publish.angle_deg", bind(&c.publish.angle_deg)},
-      {"publish.distance_m", bind(&c.publish.distance_m)},
-      {"publish.extent_m", bind(&c.publish.extent_m)},
-      {"publish.descriptor_keyframes", bind(&c.publish.descriptor_keyframes)},
-      {"publish.descriptor_growth", bind(&c.publish.descriptor_growth)},
-      {"publish.descriptor_shift_m", bind(&c.publish.descriptor_shift_m)},
-      {"publish.broker_period_s", bind(&c.publish.broker_period_s)},
-      {"publish.room_keyframe_voxel_m", bind(&c.publish.room_keyframe_voxel_m)},
-      {"fusion.prior_sigma_m", bind(&c.fusion.refine.prior_sigma_m)},
-      {"fusion.prior_sigma_deg", bind(&c.fusion.refine.prior_sigma_deg)},
-      {"fusion.room_distance_m", bind(&c.fusion.refine.room_distance_m)},
-      {"fusion.room_sigma_m", bind(&c.fusion.refine.room_sigma_m)},
-      {"fusion.plane_sigma_m", bind(&c.fusion.refine.plane_sigma_m)},
-      {"fusion.plane_sigma_deg", bind(&c.fusion.refine.plane_sigma_deg)},
-      {"fusion.republish_m", bind(&c.fusion.republish_m)},
-      {"fusion.republish_deg", bind(&c.fusion.republish_deg)},
-      {"slam.keyframe_distance_m", bind(&c.slam.keyframer.min_distance_m)},
-      {"slam.keyframe_angle_deg", bind(&c.slam.keyframer.min_angle_deg)},
-      {"slam.voxel_m", bind(&c.slam.planes.voxel_m)},
-      {"slam.ransac_distance_m", bind(&c.slam.planes.ransac_distance_m)},
-      {"slam.min_room_width_m", bind(&c.slam.rooms.min_room_width_m)},
-      {"slam.min_corridor_width_m", bind(&c.slam.rooms.min_corridor_width_m)},
-      {"slam.window_keyframes", bind(&c.slam.backend.window_keyframes)},
-      {"slam.full_every_keyframes", bind(&c.slam.backend.full_every_keyframes)},
-      {"slam.asynchronous", bind(&c.slam.backend.asynchronous)},
-      {"broker.descriptor_threshold", bind(&c.broker.descriptor_threshold)},
-      {"broker.candidates_per_room", bind(&c.broker.candidates_per_room)},
-      {"broker.max_fitness", bind(&c.broker.max_fitness)},
-      {"broker.min_inlier_ratio", bind(&c.broker.min_inlier_ratio)},
-      {"broker.geometry_voxel_m", bind(&c.broker.geometry_voxel_m)},
-      {"broker.geometry_refresh_s", bind(&c.broker.geometry_refresh_s)},
-      {"broker.max_geometry_bytes", bind(&c.broker.max_geometry_bytes)},
-      {"broker.consistency_translation_m", bind(&c.broker.consistency_translation_m)},
-      {"broker.consistency_rotation_deg", bind(&c.broker.consistency_rotation_deg)},
-      {"dds.domain_id", bind(&c.dds.domain_id)},
-      {"dds.shared_memory", bind(&c.dds.shared_memory)},
-      {"dds.multicast", bind(&c.dds.multicast)},
-      {"dds.initial_peers", bind(&c.dds.initial_peers)},
-      {"dds.discovery_server", bind(&c.dds.discovery_server)},
-      {"dds.profiles_file", bind(&c.dds.profiles_file)},
-      {"dds.interfaces", bind(&c.dds.interfaces)},
-      {"dds.liveliness_lease_s", bind(&c.dds.liveliness_lease_s)},
-      {"dds.bulk_bytes_per_s", bind(&c.dds.bulk_bytes_per_s)},
-      {"dds.max_instances", bind(&c.dds.max_instances)},
-      {"dds.user_multicast", bind(&c.dds.user_multicast)},
-      {"limits.max_descriptor_cells", bind(&c.limits.max_descriptor_cells)},
-      {"limits.max_geometry_points", bind(&c.limits.max_geometry_points)},
-      {"limits.max_alignment_rooms", bind(&c.limits.max_alignment_rooms)},
-      {"limits.unit_tolerance", bind(&c.limits.unit_tolerance)},
-      {"output.dir", bind(&c.output.dir)},
-      {"log.level", bind(&c.log.level)},
-      {"log.file", bind(&c.log.file)},
-      {"synthetic.rooms", bind(&c.synthetic.rooms)},
-      {"synthetic.planes", bind(&c.synthetic.planes)},
-      {"synthetic.geometry_points", bind(&c.synthetic.geometry_points)},
-      {"synthetic.request_geometry", bind(&c.synthetic.request_geometry)},
-  };
+template <class T>
+std::string typeName() {
+  if constexpr (std::is_same_v<T, bool>) return "a boolean";
+  if constexpr (std::is_same_v<T, int>) return "an integer";
+  if constexpr (std::is_unsigned_v<T> && !std::is_same_v<T, bool>) return "a non-negative integer";
+  if constexpr (std::is_same_v<T, double>) return "a number";
+  return "a string";
 }
 
-// Applies a YAML tree: maps nest into dotted keys, anything else is a value.
-std::string apply(const YAML::Node& node, const std::string& prefix,
-                  std::map<std::string, Setter>& table, const std::string& origin) {
-  if (node.IsMap()) {
-    for (const auto& item : node) {
-      const std::string key = prefix.empty() ? item.first.as<std::string>()
-                                             : prefix + "." + item.first.as<std::string>();
-      if (auto error = apply(item.second, key, table, origin); !error.empty()) return error;
-    }
-    return "";
+std::string got(const YAML::Node& node) {
+  return ", got '" + (node.IsScalar() ? node.Scalar() : std::string("?")) + "'";
+}
+
+template <class T>
+std::string readScalar(const YAML::Node& node, T* field) {
+  if (!node.IsScalar()) return "expected " + typeName<T>();
+  // yaml-cpp converts "-1" to an unsigned type by wrapping; negatives are refused here.
+  if constexpr (std::is_unsigned_v<T> && !std::is_same_v<T, bool>) {
+    if (!node.Scalar().empty() && node.Scalar()[0] == '-') return "expected " + typeName<T>() + got(node);
   }
-  if (prefix.empty()) return origin + ": expected a mapping of config keys";
-  const auto it = table.find(prefix);
-  if (it == table.end()) return origin + ": unknown key '" + prefix + "'";
-  if (auto error = it->second(node); !error.empty()) {
-    return origin + ": " + prefix + ": " + error;
+  try {
+    *field = node.as<T>();
+  } catch (const YAML::Exception&) {
+    return "expected " + typeName<T>() + got(node);
   }
   return "";
 }
 
-// Value checks that the types alone do not express.
-std::string check(const AgentConfig& c) {
-  static const std::set<std::string> kInputs{"none", "sim", "dataset"};
-  static const std::set<std::string> kLevels{"trace", "debug", "info", "warn", "error", "off"};
-  if (!kInputs.count(c.input.type)) return "input.type: must be none, sim or dataset";
-  if (c.input.type == "dataset" && c.input.path.empty()) {
-    return "input.path: required when input.type is dataset";
-  }
-  if (c.input.type == "sim" && c.input.robot.empty()) {
-    return "input.robot: required when input.type is sim";
-  }
-  if (c.input.rate < 0.0) return "input.rate: must be >= 0 (0 = as fast as possible)";
-  if (c.dds.domain_id < 0 || c.dds.domain_id > 232) return "dds.domain_id: must be in 0..232";
-  if (c.dds.interfaces.empty()) return "dds.interfaces: must name at least one address";
-  if (c.dds.liveliness_lease_s <= 0.0) return "dds.liveliness_lease_s: must be > 0";
-  if (c.dds.bulk_bytes_per_s <= 0.0) return "dds.bulk_bytes_per_s: must be > 0";
-  if (c.dds.max_instances == 0) return "dds.max_instances: must be > 0";
-  if (!c.dds.user_multicast.empty()) {
-    in_addr group{};
-    if (inet_pton(AF_INET, c.dds.user_multicast.c_str(), &group) != 1 ||
-        (ntohl(group.s_addr) >> 28) != 0xE) {
-      return "dds.user_multicast: must be empty or an IPv4 multicast address (224.0.0.0/4)";
+// Reads a YAML node into one kind of field: "" on success, else what was wrong with the value.
+struct Reader {
+  const YAML::Node& node;
+  std::string operator()(std::string* f) const {
+    if (node.IsNull()) {
+      f->clear();
+      return "";
     }
+    return readScalar(node, f);
   }
-  if (!c.dds.multicast && c.dds.initial_peers.empty() && c.dds.discovery_server.empty()) {
-    return "dds.initial_peers: required when dds.multicast is false (no way to find peers)";
+  std::string operator()(std::vector<std::string>* f) const {
+    if (node.IsNull()) {
+      f->clear();
+      return "";
+    }
+    if (!node.IsSequence()) return "expected a list of strings";
+    std::vector<std::string> values;
+    for (const auto& item : node) {
+      if (!item.IsScalar()) return "expected a list of strings";
+      values.push_back(item.as<std::string>());
+    }
+    *f = values;
+    return "";
   }
-  if (c.agent.status_period_s <= 0.0) return "agent.status_period_s: must be > 0";
-  if (c.dds.liveliness_lease_s < 1.5 * c.agent.status_period_s) {
-    // Each status sample renews the lease: a shorter lease would drop live peers.
-    return "dds.liveliness_lease_s: must be at least 1.5 x agent.status_period_s";
+  std::string operator()(DegreesField f) const {
+    double deg = 0.0;
+    if (auto error = readScalar(node, &deg); !error.empty()) return error;
+    *f.rad = deg * kDegToRad;
+    return "";
   }
-  if (c.agent.stats_period_s <= 0.0) return "agent.stats_period_s: must be > 0";
-  if (!kLevels.count(c.log.level)) return "log.level: must be trace, debug, info, warn, error or off";
-  if (c.output.dir.empty()) return "output.dir: must not be empty";
-  if (c.publish.broker_period_s <= 0.0) return "publish.broker_period_s: must be > 0";
-  if (c.publish.descriptor_keyframes < 1) return "publish.descriptor_keyframes: must be >= 1";
-  if (c.publish.descriptor_growth < 0.0) return "publish.descriptor_growth: must be >= 0";
-  if (c.slam.keyframer.min_distance_m <= 0.0) return "slam.keyframe_distance_m: must be > 0";
-  if (c.publish.room_keyframe_voxel_m <= 0.0) return "publish.room_keyframe_voxel_m: must be > 0";
-  if (c.slam.planes.voxel_m <= 0.0) return "slam.voxel_m: must be > 0";
-  for (const auto& [key, value] : {std::pair{"fusion.prior_sigma_m", c.fusion.refine.prior_sigma_m},
-                                   std::pair{"fusion.prior_sigma_deg", c.fusion.refine.prior_sigma_deg},
-                                   std::pair{"fusion.room_distance_m", c.fusion.refine.room_distance_m},
-                                   std::pair{"fusion.room_sigma_m", c.fusion.refine.room_sigma_m},
-                                   std::pair{"fusion.plane_sigma_m", c.fusion.refine.plane_sigma_m},
-                                   std::pair{"fusion.plane_sigma_deg", c.fusion.refine.plane_sigma_deg}}) {
-    if (!(value > 0.0)) return std::string(key) + ": must be > 0";
+  std::string operator()(VoxelSearch* f) const {
+    std::string name;
+    if (auto error = readScalar(node, &name); !error.empty()) return error;
+    for (const auto& [value, n] : voxelSearchNames()) {
+      if (n == name) {
+        *f = value;
+        return "";
+      }
+    }
+    return "expected direct1, direct7 or direct27" + got(node);
   }
-  if (c.broker.descriptor_threshold <= 0.0 || c.broker.descriptor_threshold >= 1.0) {
-    return "broker.descriptor_threshold: must be in (0, 1)";
+  template <class T>
+  std::string operator()(T* f) const {
+    return readScalar(node, f);
   }
-  if (c.broker.min_inlier_ratio < 0.0 || c.broker.min_inlier_ratio > 1.0) {
-    return "broker.min_inlier_ratio: must be in [0, 1]";
+};
+
+// Reads a YAML node into a field: "" on success, else what was wrong with the value.
+std::string read(const YAML::Node& node, const ConfigField& field) {
+  return std::visit(Reader{node}, field);
+}
+
+// The value as YAML: numbers in the shortest form that reads back exactly.
+std::string formatNumber(double v) {
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  if (std::isnan(v)) return ".nan";
+  if (v == std::floor(v) && std::abs(v) < 1e15) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.1f", v);
+    return buffer;
   }
-  if (c.synthetic.rooms < 0 || c.synthetic.planes < 0 || c.synthetic.geometry_points < 0) {
-    return "synthetic: counts must be >= 0";
+  char buffer[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", precision, v);
+    if (std::strtod(buffer, nullptr) == v) break;
   }
-  if (c.synthetic.geometry_points > static_cast<int>(c.limits.max_geometry_points)) {
-    return "synthetic.geometry_points: larger than limits.max_geometry_points";
+  return buffer;
+}
+
+// Plain when YAML reads it back as the same string, double-quoted otherwise.
+std::string formatString(const std::string& s) {
+  bool plain = !s.empty();
+  for (const char ch : s) {
+    plain = plain && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' ||
+                      ch == '/' || ch == '-');
   }
+  static const std::vector<std::string> kReserved{"true", "false", "yes", "no", "on", "off",
+                                                  "null", "y", "n"};
+  for (const auto& word : kReserved) plain = plain && s != word;
+  plain = plain && !std::isdigit(static_cast<unsigned char>(s[0])) && s[0] != '-' && s[0] != '.';
+  if (plain) return s;
+  std::string quoted = "\"";
+  for (const char ch : s) {
+    if (ch == '"' || ch == '\\') quoted += '\\';
+    quoted += ch;
+  }
+  return quoted + "\"";
+}
+
+// A list of strings is plain in flow style when each item is; dotted addresses are.
+std::string formatItem(const std::string& s) {
+  bool address = !s.empty();
+  for (const char ch : s) address = address && (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == ':');
+  return address ? s : formatString(s);
+}
+
+struct Formatter {
+  std::string operator()(bool* f) const { return *f ? "true" : "false"; }
+  std::string operator()(double* f) const { return formatNumber(*f); }
+  std::string operator()(DegreesField f) const { return formatNumber(*f.rad / kDegToRad); }
+  std::string operator()(std::string* f) const { return formatString(*f); }
+  std::string operator()(std::vector<std::string>* f) const {
+    std::string out = "[";
+    for (std::size_t i = 0; i < f->size(); ++i) out += (i ? ", " : "") + formatItem((*f)[i]);
+    return out + "]";
+  }
+  std::string operator()(VoxelSearch* f) const {
+    for (const auto& [value, name] : voxelSearchNames()) {
+      if (value == *f) return name;
+    }
+    return "?";
+  }
+  template <class T>
+  std::string operator()(T* f) const {
+    return std::to_string(*f);
+  }
+};
+
+std::string format(const ConfigField& field) { return std::visit(Formatter{}, field); }
+
+// "" when the field's value is allowed by the range, else why not.
+std::string checkRange(const ConfigField& field, const Range& r) {
+  if (const auto* s = std::get_if<std::string*>(&field)) {
+    if (r.non_empty && (*s)->empty()) return "must not be empty";
+    if (r.one_of.empty()) return "";
+    for (const auto& value : r.one_of) {
+      if (**s == value) return "";
+    }
+    std::string list;
+    for (std::size_t i = 0; i < r.one_of.size(); ++i) {
+      list += (i == 0 ? "" : i + 1 == r.one_of.size() ? " or " : ", ") + r.one_of[i];
+    }
+    return "must be " + list;
+  }
+  if (const auto* list = std::get_if<std::vector<std::string>*>(&field)) {
+    return r.non_empty && (*list)->empty() ? "must not be empty" : "";
+  }
+  double v = 0.0;
+  if (const auto* d = std::get_if<DegreesField>(&field)) {
+    v = *d->rad / kDegToRad;
+  } else if (std::holds_alternative<bool*>(field) || std::holds_alternative<VoxelSearch*>(field)) {
+    return "";
+  } else {
+    std::visit(
+        [&](const auto& f) {
+          using F = std::decay_t<decltype(f)>;
+          if constexpr (std::is_pointer_v<F>) {
+            if constexpr (std::is_arithmetic_v<std::remove_pointer_t<F>>) v = static_cast<double>(*f);
+          }
+        },
+        field);
+  }
+  const bool lo_ok = r.lo_open ? v > r.lo : v >= r.lo;
+  const bool hi_ok = r.hi_open ? v < r.hi : v <= r.hi;
+  if (lo_ok && hi_ok) return "";
+  const std::string lo = formatNumber(r.lo), hi = formatNumber(r.hi);
+  if (std::isinf(r.hi)) return std::string("must be ") + (r.lo_open ? "> " : ">= ") + lo;
+  return "must be in " + std::string(r.lo_open ? "(" : "[") + lo + ", " + hi + (r.hi_open ? ")" : "]");
+}
+
+using KeyIndex = std::map<std::string, const ConfigKey*>;
+
+// Applies a YAML tree: maps nest into dotted keys, anything else is a value.
+std::string apply(const YAML::Node& node, const std::string& prefix, const KeyIndex& index,
+                  const std::string& origin) {
+  if (node.IsMap()) {
+    for (const auto& item : node) {
+      const std::string name = item.first.as<std::string>();
+      const std::string key = prefix.empty() ? name : prefix + "." + name;
+      if (auto error = apply(item.second, key, index, origin); !error.empty()) return error;
+    }
+    return "";
+  }
+  if (prefix.empty()) return origin + ": expected a mapping of config keys";
+  const auto it = index.find(prefix);
+  if (it == index.end()) return origin + ": unknown key '" + prefix + "'";
+  if (auto error = read(node, it->second->field); !error.empty()) return origin + ": " + prefix + ": " + error;
   return "";
 }
 
 ConfigResult load(const std::vector<std::pair<std::string, std::string>>& documents,
                   const std::vector<std::string>& overrides) {
   AgentConfig config;
-  auto table = keyTable(config);
+  const std::vector<ConfigKey> keys = configKeys(config);
+  KeyIndex index;
+  for (const auto& key : keys) index[key.name] = &key;
   auto fail = [](std::string message) { return ConfigResult{std::nullopt, std::move(message)}; };
   for (const auto& [origin, text] : documents) {
     YAML::Node root;
@@ -236,13 +247,11 @@ ConfigResult load(const std::vector<std::pair<std::string, std::string>>& docume
       return fail(origin + ": YAML error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
     if (root.IsNull()) continue;  // an empty file changes nothing
-    if (auto error = apply(root, "", table, origin); !error.empty()) return fail(error);
+    if (auto error = apply(root, "", index, origin); !error.empty()) return fail(error);
   }
   for (const auto& item : overrides) {
     const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      return fail("--set " + item + ": expected key=value");
-    }
+    if (eq == std::string::npos || eq == 0) return fail("--set " + item + ": expected key=value");
     const std::string key = item.substr(0, eq);
     YAML::Node value;
     try {
@@ -250,19 +259,70 @@ ConfigResult load(const std::vector<std::pair<std::string, std::string>>& docume
     } catch (const YAML::Exception& e) {
       return fail("--set " + key + ": " + e.msg);
     }
-    const auto it = table.find(key);
-    if (it == table.end()) return fail("--set: unknown key '" + key + "'");
-    if (auto error = it->second(value); !error.empty()) return fail("--set " + key + ": " + error);
+    const auto it = index.find(key);
+    if (it == index.end()) return fail("--set: unknown key '" + key + "'");
+    if (auto error = read(value, it->second->field); !error.empty()) return fail("--set " + key + ": " + error);
   }
-  if (auto error = check(config); !error.empty()) return fail(error);
+  for (const auto& key : keys) {
+    if (auto error = checkRange(key.field, key.range); !error.empty()) return fail(key.name + ": " + error);
+  }
+  if (auto error = checkAcrossKeys(config); !error.empty()) return fail(error);
   return ConfigResult{config, ""};
+}
+
+std::vector<std::string> split(const std::string& dotted) {
+  std::vector<std::string> parts;
+  std::stringstream in(dotted);
+  for (std::string part; std::getline(in, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+// "key: value" padded so that the help comments line up.
+std::string commented(std::string line, const std::string& help) {
+  if (help.empty()) return line;
+  constexpr std::size_t kCommentColumn = 34;
+  line.resize(std::max(line.size() + 1, kCommentColumn), ' ');
+  return line + "# " + help;
 }
 
 }  // namespace
 
+std::string configYaml(const AgentConfig& config) {
+  AgentConfig copy = config;
+  std::map<std::string, std::string> section_help;
+  for (const auto& s : configSections()) section_help[s.prefix] = s.help;
+  std::ostringstream out;
+  out << "# Defaults of sgraphs-agent: every key it knows (a key not listed is an error), with its help.\n"
+         "# Order of precedence: these defaults (compiled in), then --config FILE, then --set key=value.\n"
+         "# Generated by `sgraphs-agent --print-defaults`; test/agent/config_test.cpp checks\n"
+         "# configs/agent.yaml against it.\n";
+  std::vector<std::string> open;  // the maps the previous key was in
+  for (const auto& key : configKeys(copy)) {
+    const std::vector<std::string> parts = split(key.name);
+    std::size_t common = 0;
+    while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common]) ++common;
+    open.resize(common);
+    for (std::size_t depth = common; depth + 1 < parts.size(); ++depth) {
+      if (depth == 0) out << '\n';
+      open.push_back(parts[depth]);
+      std::string prefix;
+      for (const auto& p : open) prefix += (prefix.empty() ? "" : ".") + p;
+      out << commented(std::string(2 * depth, ' ') + parts[depth] + ":", section_help[prefix]) << '\n';
+    }
+    const std::string indent(2 * (parts.size() - 1), ' ');
+    out << commented(indent + parts.back() + ": " + format(key.field), key.help) << '\n';
+  }
+  return out.str();
+}
+
+const std::string& defaultsYaml() {
+  static const std::string text = configYaml(AgentConfig{});
+  return text;
+}
+
 ConfigResult loadConfigFromText(const std::vector<std::string>& documents,
                                 const std::vector<std::string>& overrides) {
-  std::vector<std::pair<std::string, std::string>> docs{{"defaults", defaultConfigText()}};
+  std::vector<std::pair<std::string, std::string>> docs;
   for (std::size_t i = 0; i < documents.size(); ++i) {
     docs.emplace_back("document " + std::to_string(i + 1), documents[i]);
   }
@@ -270,7 +330,7 @@ ConfigResult loadConfigFromText(const std::vector<std::string>& documents,
 }
 
 ConfigResult loadConfig(const std::string& file, const std::vector<std::string>& overrides) {
-  std::vector<std::pair<std::string, std::string>> docs{{"defaults", defaultConfigText()}};
+  std::vector<std::pair<std::string, std::string>> docs;
   if (!file.empty()) {
     std::ifstream in(file);
     if (!in) return ConfigResult{std::nullopt, file + ": cannot open config file"};

@@ -1,6 +1,7 @@
-// The agent's configuration: one struct per module, nested, with defaults and units.
-// Parsed from YAML in exactly one place (config.cpp): built-in defaults (configs/agent.yaml,
-// compiled in), then the user's file, then `--set key=value` overrides. Tests build it in code.
+// The agent's configuration: one struct per module, nested, with defaults and units. The
+// initialisers are the defaults; config_keys.cpp lists every key (name, field, range, help).
+// Parsed from YAML in exactly one place (config.cpp): the defaults, then the user's file, then
+// `--set key=value` overrides. Tests build it in code.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +47,7 @@ struct PublishSection {
   double broker_period_s = 0.5;    // a broker matching round every this many wall seconds
 };
 
-// Peers' maps in ours (issue 6): the refinement of T_self_peer and when it goes out again.
+// Peers' maps in ours: the refinement of T_self_peer and when it goes out again.
 struct FusionSection {
   slam::PeerAlignmentConfig refine;  // prior scale, association gates, factor weights
   double republish_m = 0.005;        // our refined alignment is published again when it moved
@@ -96,7 +97,9 @@ ConfigResult loadConfig(const std::string& file, const std::vector<std::string>&
 ConfigResult loadConfigFromText(const std::vector<std::string>& documents,
                                 const std::vector<std::string>& overrides);
 
-// The compiled-in defaults file (configs/agent.yaml).
-const std::string& defaultConfigText();
+// Every key of `config` as YAML, grouped by section, with its help line as a comment.
+std::string configYaml(const AgentConfig& config);
+// configYaml of the defaults: what `--print-defaults` prints and configs/agent.yaml holds.
+const std::string& defaultsYaml();
 
 }  // namespace sgraphs::agent

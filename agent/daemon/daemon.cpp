@@ -31,7 +31,7 @@ Overloaded(Fs...) -> Overloaded<Fs...>;
 
 }  // namespace
 
-Daemon::Daemon(AgentConfig config)
+Daemon::Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source)
     : config_(std::move(config)),
       incarnation_(std::random_device{}() ^
                    static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count())),
@@ -47,11 +47,8 @@ Daemon::Daemon(AgentConfig config)
   }
   transport_ = std::make_unique<Transport>(config_.dds, config_.limits, config_.agent.name, queue_);
   if (config_.input.type != "none") {
-    try {
-      session_ = std::make_unique<Session>(config_, *transport_);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(std::string("input: ") + e.what());
-    }
+    if (!source) throw std::runtime_error("input: no source for input.type " + config_.input.type);
+    session_ = std::make_unique<Session>(config_, *transport_, std::move(source));
   }
   clock_start_unix_s_ = config_.input.start_unix_s > 0.0 ? config_.input.start_unix_s : unix_started_s_;
   spdlog::info("agent '{}' on DDS domain {} (interfaces {}, shm {}, multicast {})",

@@ -15,13 +15,15 @@
 #include "agent/daemon/peer_table.hpp"
 #include "agent/daemon/session.hpp"
 #include "agent/daemon/transport.hpp"
+#include "agent/input/sensor_source.hpp"
 
 namespace sgraphs::agent {
 
 class Daemon {
  public:
-  // Throws std::runtime_error when it cannot start (DDS, output directory): exit code 3.
-  explicit Daemon(AgentConfig config);
+  // `source`: the input to play (input::makeSensorSource), null for input.type none. Throws
+  // std::runtime_error when it cannot start (DDS, output directory, no source): exit code 3.
+  Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source);
   ~Daemon();
 
   // Runs until `stop` is set or, once the input has ended, agent.linger_s has passed.

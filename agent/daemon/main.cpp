@@ -13,6 +13,7 @@
 
 #include "agent/daemon/config.hpp"
 #include "agent/daemon/daemon.hpp"
+#include "agent/input/source_factory.hpp"
 
 namespace {
 
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
   app.add_option("--config,-c", config_file, "YAML config file (keys of configs/agent.yaml)")
       ->check(CLI::ExistingFile);
   app.add_option("--set,-s", overrides, "Override one key: --set dds.domain_id=7 (repeatable)");
-  app.add_flag("--print-defaults", print_config, "Print the built-in defaults and exit");
+  app.add_flag("--print-defaults", print_config,
+               "Print every key with its default and help (configs/agent.yaml) and exit");
   app.footer("Exit codes: 0 clean stop, 2 bad config, 3 failed start.");
   try {
     app.parse(argc, argv);
@@ -67,7 +69,7 @@ int main(int argc, char** argv) {
     return e.get_exit_code() == 0 ? 0 : (code == 0 ? 0 : kExitBadConfig);
   }
   if (print_config) {
-    std::cout << sgraphs::agent::defaultConfigText();
+    std::cout << sgraphs::agent::defaultsYaml();
     return 0;
   }
 
@@ -83,7 +85,13 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<sgraphs::agent::Daemon> daemon;
   try {
-    daemon = std::make_unique<sgraphs::agent::Daemon>(config);
+    std::unique_ptr<sgraphs::input::SensorSource> source;
+    try {
+      source = sgraphs::input::makeSensorSource(config.input);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("input: ") + e.what());
+    }
+    daemon = std::make_unique<sgraphs::agent::Daemon>(config, std::move(source));
   } catch (const std::exception& e) {
     spdlog::error("failed to start: {}", e.what());
     return kExitFailedStart;

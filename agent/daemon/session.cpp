@@ -15,11 +15,6 @@ namespace sgraphs::agent {
 
 namespace {
 
-std::unique_ptr<sim::SensorSource> makeSource(const InputSection& input) {
-  if (input.type == "sim") return sim::makeSimSource(input.scenario, input.seed, input.robot);
-  return sim::makeDatasetSource(input.path);
-}
-
 broker::BrokerConfig brokerConfig(const AgentConfig& config) {
   broker::BrokerConfig c = config.broker;
   c.self_agent = config.agent.name;
@@ -51,10 +46,11 @@ nlohmann::json poseJson(const Isometry3& T) {
 
 }  // namespace
 
-Session::Session(const AgentConfig& config, Transport& transport)
+Session::Session(const AgentConfig& config, Transport& transport,
+                 std::unique_ptr<input::SensorSource> source)
     : config_(config),
       transport_(transport),
-      source_(makeSource(config.input)),
+      source_(std::move(source)),
       sgraph_(std::make_unique<slam::SGraph>(config.slam, config.agent.name)),
       broker_(brokerConfig(config)) {
   pending_ = source_->next();
@@ -71,7 +67,7 @@ double Session::nextStamp() const {
 
 void Session::step() {
   if (!pending_) return;
-  const sim::SensorFrame frame = *pending_;
+  const input::SensorFrame frame = *pending_;
   robot_time_s_ = frame.stamp_s;
   if (sgraph_->addOdometry(frame)) {
     // The per-keyframe step (paper §III-A): the S-Graph takes the scan; what changed in it is

@@ -15,7 +15,7 @@
 #include "agent/daemon/transport.hpp"
 #include "agent/slam/sgraph.hpp"
 #include "broker/graph_broker.hpp"
-#include "sim/sensor_source.hpp"
+#include "agent/input/sensor_source.hpp"
 
 namespace sgraphs::agent {
 
@@ -53,8 +53,9 @@ struct OwnEstimate {
 
 class Session : public Inbox {
  public:
-  // Throws std::runtime_error naming the scenario/dataset/robot when the input cannot start.
-  Session(const AgentConfig& config, Transport& transport);
+  // Plays `source` (input.type sim | dataset, made by input::makeSensorSource).
+  Session(const AgentConfig& config, Transport& transport,
+          std::unique_ptr<input::SensorSource> source);
   ~Session() override;
 
   // Robot time of the next odometry frame; +inf once the input has ended.
@@ -108,8 +109,8 @@ class Session : public Inbox {
 
   const AgentConfig& config_;
   Transport& transport_;
-  std::unique_ptr<sim::SensorSource> source_;
-  std::optional<sim::SensorFrame> pending_;
+  std::unique_ptr<input::SensorSource> source_;
+  std::optional<input::SensorFrame> pending_;
   std::unique_ptr<slam::SGraph> sgraph_;
   broker::GraphBroker broker_;
   double robot_time_s_ = 0.0;

@@ -1,6 +1,6 @@
 # sgraphs_slam: the local S-Graph (front end, Ceres back end, outputs). Depends on common only:
-# no DDS, no broker, no sim. The offline pipeline (which reads a sim::SensorSource) is a
-# separate small target so that the core stays free of the simulator.
+# no DDS, no broker, no sim. The offline pipeline (which reads an input::SensorSource) is a
+# separate small target so that the core stays free of the input interface.
 find_package(Ceres 2.1 REQUIRED)
 
 add_library(sgraphs_slam
@@ -19,9 +19,7 @@ target_link_libraries(sgraphs_slam PUBLIC sgraphs_common Ceres::ceres Threads::T
   PRIVATE sgraphs_registration nlohmann_json::nlohmann_json)
 sgraphs_warnings(sgraphs_slam)
 
-# runOffline(SensorSource&, ...) needs the simulator's SensorSource interface.
-if(TARGET sgraphs_sim)
-  add_library(sgraphs_slam_pipeline pipeline.cpp)
-  target_link_libraries(sgraphs_slam_pipeline PUBLIC sgraphs_slam sgraphs_sim)
-  sgraphs_warnings(sgraphs_slam_pipeline)
-endif()
+# runOffline(SensorSource&, ...) reads the agent's input interface (agent/input).
+add_library(sgraphs_slam_pipeline pipeline.cpp)
+target_link_libraries(sgraphs_slam_pipeline PUBLIC sgraphs_slam sgraphs_agent_input)
+sgraphs_warnings(sgraphs_slam_pipeline)

@@ -91,9 +91,7 @@ BackendResult optimiseGraph(const BackendGraph& graph, const BackendConfig& conf
     if (plane_in[p]) return;
     plane_in[p] = 1;
     problem.AddParameterBlock(b.plane[p].data(), 4, &plane_manifold);
-    if (!free_planes.count(p) || (p < static_cast<int>(graph.plane_fixed.size()) &&
-                                  graph.plane_fixed[p]))
-      problem.SetParameterBlockConstant(b.plane[p].data());
+    if (!free_planes.count(p)) problem.SetParameterBlockConstant(b.plane[p].data());
   };
 
   // Keyframe layer: odometry between consecutive keyframes.

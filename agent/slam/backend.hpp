@@ -24,7 +24,6 @@ struct BackendGraph {
   std::vector<Isometry3> T_map_keyframe;   // initial estimates, index = keyframe id
   std::vector<Isometry3> T_odom_keyframe;  // raw odometry (edges between consecutive ones)
   std::vector<Plane> planes_map;           // index = plane id
-  std::vector<char> plane_fixed;           // e.g. imported peer planes held constant (issue 6)
   std::vector<PlaneObservation> observations;
   std::vector<Room> rooms;
   int floor_plane = -1;

@@ -1,6 +1,6 @@
 // The vertices of the four-layer situational graph (DESIGN §1, §6): keyframes, planes (walls,
 // floor, ceiling), rooms (two- and four-wall) and the floor. Plain data, shared by the front
-// end, the back end and the read-only snapshot that the publisher uses (issue 6).
+// end, the back end and the read-only snapshot that the publisher uses.
 #pragma once
 
 #include <array>
@@ -38,7 +38,7 @@ struct PlaneDetection {
 struct PlaneLandmark {
   int id = -1;
   int revision = 0;                     // bumped whenever (n, d) or the extent changes
-  std::string source_agent;             // "" = own; issue 6 imports peers' planes
+  std::string source_agent;             // "" = own, else the peer it was imported from
   PlaneKind kind = PlaneKind::kVertical;
   Plane plane_map;
   std::vector<Segment> segments_map;    // vertical: disjoint pieces along the wall

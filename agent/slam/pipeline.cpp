@@ -6,14 +6,14 @@
 
 namespace sgraphs::slam {
 
-OfflineResult runOffline(sim::SensorSource& source, const SlamConfig& config,
+OfflineResult runOffline(input::SensorSource& source, const SlamConfig& config,
                          const std::string& out_dir) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   OfflineResult result;
   SGraph graph(config, source.robot());
   double first_stamp = 0.0, last_stamp = 0.0;
-  while (std::optional<sim::SensorFrame> frame = source.next()) {
+  while (std::optional<input::SensorFrame> frame = source.next()) {
     if (result.frames == 0) first_stamp = frame->stamp_s;
     last_stamp = frame->stamp_s;
     ++result.frames;

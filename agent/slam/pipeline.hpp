@@ -1,12 +1,13 @@
 // runOffline: the whole local S-Graph over one SensorSource as fast as possible, then the
 // DESIGN §8 outputs. Used by tests and benchmarks; the daemon drives SGraph itself (replay
-// rate, DDS). Lives in target sgraphs_slam_pipeline because it reads sim::SensorSource.
+// rate, DDS). Lives in target sgraphs_slam_pipeline because it reads the agent's input
+// interface (agent/input), which the S-Graph core does not know.
 #pragma once
 
 #include <string>
 
 #include "agent/slam/sgraph.hpp"
-#include "sim/sensor_source.hpp"
+#include "agent/input/sensor_source.hpp"
 
 namespace sgraphs::slam {
 
@@ -25,7 +26,7 @@ struct OfflineResult {
 };
 
 // out_dir empty: run without writing files.
-OfflineResult runOffline(sim::SensorSource& source, const SlamConfig& config,
+OfflineResult runOffline(input::SensorSource& source, const SlamConfig& config,
                          const std::string& out_dir);
 
 }  // namespace sgraphs::slam

@@ -167,10 +167,7 @@ BackendGraph SGraph::makeBackendGraph() const {
     graph.T_map_keyframe.push_back(k.T_map_keyframe);
     graph.T_odom_keyframe.push_back(k.T_odom_keyframe);
   }
-  for (const PlaneLandmark& p : planes_) {
-    graph.planes_map.push_back(p.plane_map);
-    graph.plane_fixed.push_back(0);
-  }
+  for (const PlaneLandmark& p : planes_) graph.planes_map.push_back(p.plane_map);
   graph.observations = observations_;
   graph.rooms = room_mapper_.rooms();
   graph.floor_plane = floor_.plane;
@@ -178,7 +175,6 @@ BackendGraph SGraph::makeBackendGraph() const {
 }
 
 void SGraph::applyOptimisation(const BackendResult& result) {
-  last_result_ = result;
   if (!result.usable) return;
   const size_t n = result.T_map_keyframe.size();
   // Keyframes added while the worker ran move with the last optimised one.

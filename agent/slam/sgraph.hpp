@@ -5,12 +5,13 @@
 //   for each frame:  if (graph.addOdometry(frame)) graph.addKeyframe(frame, source.scan(frame));
 //   graph.finish();  then snapshot() / the writers in outputs.hpp.
 //
-// Frames are any struct with `stamp_s` and `T_odom_sensor` (e.g. sim::SensorFrame), so the
-// S-Graph does not depend on the simulator. The map frame is the odometry frame of the first
-// keyframe (DESIGN §4: each agent's map frame A_i is its odometry origin).
+// Frames are any struct with `stamp_s` and `T_odom_sensor` (e.g. input::SensorFrame), so the
+// S-Graph depends on neither the input interface nor the simulator. The map frame is the
+// odometry frame of the first keyframe (DESIGN §4: each agent's map frame A_i is its odometry
+// origin).
 //
-// Peer vertices (issue 6) fit in as they are: PlaneLandmark and Room carry source_agent, and
-// BackendGraph::plane_fixed lets imported planes enter the problem as constants or variables.
+// PlaneLandmark and Room carry source_agent, so peers' vertices taken into our frame use the
+// same types as our own.
 #pragma once
 
 #include <memory>
@@ -31,7 +32,7 @@ struct OdometrySample {
   Isometry3 T_odom_sensor = Isometry3::Identity();
 };
 
-// Read-only copy for publishing (issue 6) and for the output writers.
+// Read-only copy for publishing and for the output writers.
 struct MapSnapshot {
   std::string agent;
   std::vector<Keyframe> keyframes;      // clouds are shared, not copied
@@ -76,7 +77,6 @@ class SGraph {
   const std::vector<Room>& rooms() const { return room_mapper_.rooms(); }
   const Floor& floor() const { return floor_; }
   const StageTimings& timings() const { return timings_; }
-  const BackendResult& lastOptimisation() const { return last_result_; }
 
  private:
   Keyframe& createKeyframe(double stamp_s, const Isometry3& T_odom_sensor,
@@ -101,7 +101,6 @@ class SGraph {
   std::vector<PlaneObservation> observations_;
   Floor floor_;
   StageTimings timings_;
-  BackendResult last_result_;
 };
 
 }  // namespace sgraphs::slam

@@ -1,5 +1,6 @@
 // Configuration of the local S-Graph, one plain struct per stage (DESIGN §6 gives the
-// starting values). No YAML here: the lead parses the agent YAML in one place and fills these.
+// starting values). No YAML here: the agent daemon's key table (agent/daemon/config_keys.cpp)
+// sets these from YAML.
 #pragma once
 
 namespace sgraphs::slam {

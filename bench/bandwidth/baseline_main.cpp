@@ -15,7 +15,7 @@
 #include "bench/bandwidth/baseline.hpp"
 #include "common/dds/traffic.hpp"
 #include "common/registration/voxel_grid.hpp"
-#include "sim/sensor_source.hpp"
+#include "sim/sensor_sources.hpp"
 #include "sim/text_lines.hpp"
 
 namespace fs = std::filesystem;
@@ -43,8 +43,8 @@ std::vector<bandwidth::KeyframeSummary> summarise(const std::string& scenario,
   auto source = sim::makeSimSource(scenario, seed, robot);
   std::vector<bandwidth::KeyframeSummary> out;
   std::size_t next = 0;
-  std::optional<sim::SensorFrame> previous;
-  auto take = [&](const sim::SensorFrame& frame) {
+  std::optional<input::SensorFrame> previous;
+  auto take = [&](const input::SensorFrame& frame) {
     const PointCloud scan = source->scan(frame);
     bandwidth::KeyframeSummary k;
     k.stamp_s = stamps[next];

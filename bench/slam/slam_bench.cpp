@@ -11,6 +11,7 @@
 #include "agent/slam/backend.hpp"
 #include "agent/slam/pipeline.hpp"
 #include "agent/slam/plane_extractor.hpp"
+#include "sim/sensor_sources.hpp"
 
 namespace sgraphs::slam {
 namespace {
@@ -38,7 +39,7 @@ BENCHMARK_CAPTURE(BM_PipelineConstructionSite, b, "b")->Unit(benchmark::kSecond)
 // Plane extraction alone on one construction_site scan.
 void BM_PlaneExtraction(benchmark::State& state) {
   auto source = sim::makeSimSource("construction_site", 1, "a");
-  std::optional<sim::SensorFrame> frame;
+  std::optional<input::SensorFrame> frame;
   for (int i = 0; i <= 100; ++i) frame = source->next();
   const PointCloud points_sensor = source->scan(*frame);
   const PlaneExtractorConfig config;
@@ -79,7 +80,6 @@ BackendGraph corridorGraph(int keyframes) {
     g.rooms.push_back(room);
   }
   g.floor_plane = 0;
-  g.plane_fixed.assign(g.planes_map.size(), 0);
   Isometry3 T_odom = Isometry3::Identity();
   Isometry3 last = Isometry3::Identity();
   for (int k = 0; k < keyframes; ++k) {

@@ -1,10 +1,14 @@
 // Config parsing: defaults, file and override precedence, and a clear message per bad key.
 #include "agent/daemon/config.hpp"
 
+#include "agent/daemon/config_keys.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 
 namespace sgraphs::agent {
 namespace {
@@ -21,54 +25,80 @@ std::string mustFail(const std::vector<std::string>& docs, const std::vector<std
   return result.error;
 }
 
-TEST(Config, DefaultsFileMatchesStructDefaults) {
-  // configs/agent.yaml lists every key; it must agree with the defaults written in code.
-  const AgentConfig from_file = mustLoad({});
-  const AgentConfig in_code;
-  EXPECT_EQ(from_file.agent.name, in_code.agent.name);
-  EXPECT_EQ(from_file.agent.linger_s, in_code.agent.linger_s);
-  EXPECT_EQ(from_file.agent.status_period_s, in_code.agent.status_period_s);
-  EXPECT_EQ(from_file.input.type, in_code.input.type);
-  EXPECT_EQ(from_file.input.scenario, in_code.input.scenario);
-  EXPECT_EQ(from_file.input.rate, in_code.input.rate);
-  EXPECT_EQ(from_file.dds.domain_id, in_code.dds.domain_id);
-  EXPECT_EQ(from_file.dds.shared_memory, in_code.dds.shared_memory);
-  EXPECT_EQ(from_file.dds.multicast, in_code.dds.multicast);
-  EXPECT_EQ(from_file.dds.interfaces, in_code.dds.interfaces);
-  EXPECT_EQ(from_file.dds.liveliness_lease_s, in_code.dds.liveliness_lease_s);
-  EXPECT_EQ(from_file.dds.bulk_bytes_per_s, in_code.dds.bulk_bytes_per_s);
-  EXPECT_EQ(from_file.dds.max_instances, in_code.dds.max_instances);
-  EXPECT_EQ(from_file.limits.max_geometry_points, in_code.limits.max_geometry_points);
-  EXPECT_EQ(from_file.output.dir, in_code.output.dir);
-  EXPECT_EQ(from_file.log.level, in_code.log.level);
-  EXPECT_EQ(from_file.synthetic.rooms, in_code.synthetic.rooms);
-  EXPECT_EQ(from_file.input.start_unix_s, in_code.input.start_unix_s);
-  EXPECT_EQ(from_file.publish.angle_deg, in_code.publish.angle_deg);
-  EXPECT_EQ(from_file.publish.distance_m, in_code.publish.distance_m);
-  EXPECT_EQ(from_file.publish.extent_m, in_code.publish.extent_m);
-  EXPECT_EQ(from_file.publish.descriptor_keyframes, in_code.publish.descriptor_keyframes);
-  EXPECT_EQ(from_file.publish.descriptor_shift_m, in_code.publish.descriptor_shift_m);
-  EXPECT_EQ(from_file.publish.broker_period_s, in_code.publish.broker_period_s);
-  EXPECT_EQ(from_file.publish.room_keyframe_voxel_m, in_code.publish.room_keyframe_voxel_m);
-  EXPECT_EQ(from_file.slam.keyframer.min_distance_m, in_code.slam.keyframer.min_distance_m);
-  EXPECT_EQ(from_file.slam.keyframer.min_angle_deg, in_code.slam.keyframer.min_angle_deg);
-  EXPECT_EQ(from_file.slam.planes.voxel_m, in_code.slam.planes.voxel_m);
-  EXPECT_EQ(from_file.slam.planes.ransac_distance_m, in_code.slam.planes.ransac_distance_m);
-  EXPECT_EQ(from_file.slam.rooms.min_room_width_m, in_code.slam.rooms.min_room_width_m);
-  EXPECT_EQ(from_file.slam.rooms.min_corridor_width_m, in_code.slam.rooms.min_corridor_width_m);
-  EXPECT_EQ(from_file.slam.backend.window_keyframes, in_code.slam.backend.window_keyframes);
-  EXPECT_EQ(from_file.slam.backend.full_every_keyframes, in_code.slam.backend.full_every_keyframes);
-  EXPECT_EQ(from_file.slam.backend.asynchronous, in_code.slam.backend.asynchronous);
-  EXPECT_EQ(from_file.broker.descriptor_threshold, in_code.broker.descriptor_threshold);
-  EXPECT_EQ(from_file.broker.candidates_per_room, in_code.broker.candidates_per_room);
-  EXPECT_EQ(from_file.broker.max_fitness, in_code.broker.max_fitness);
-  EXPECT_EQ(from_file.broker.min_inlier_ratio, in_code.broker.min_inlier_ratio);
-  EXPECT_EQ(from_file.broker.geometry_voxel_m, in_code.broker.geometry_voxel_m);
-  EXPECT_EQ(from_file.broker.max_geometry_bytes, in_code.broker.max_geometry_bytes);
-  EXPECT_EQ(from_file.broker.consistency_translation_m, in_code.broker.consistency_translation_m);
-  EXPECT_EQ(from_file.broker.consistency_rotation_deg, in_code.broker.consistency_rotation_deg);
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+const std::filesystem::path kDefaultsFile =
+    std::filesystem::path(SGRAPHS_SOURCE_DIR) / "configs" / "agent.yaml";
+
+TEST(Config, DefaultsFileIsTheTableInFull) {
+  // configs/agent.yaml is the key table printed over the struct defaults: every key, its
+  // default and its help, nothing else. Regenerate it with
+  //   build/bin/sgraphs-agent --print-defaults > configs/agent.yaml
+  const auto file = lines(readFile(kDefaultsFile));
+  const auto table = lines(defaultsYaml());
+  ASSERT_FALSE(file.empty()) << kDefaultsFile;
+  for (std::size_t i = 0; i < std::max(file.size(), table.size()); ++i) {
+    const std::string in_file = i < file.size() ? file[i] : "<end of file>";
+    const std::string in_table = i < table.size() ? table[i] : "<end of table>";
+    ASSERT_EQ(in_file, in_table) << kDefaultsFile << " line " << i + 1
+                                 << " differs from `sgraphs-agent --print-defaults`";
+  }
+}
+
+TEST(Config, EveryKeyIsInTheDefaultsWithItsValueAndHelp) {
+  AgentConfig defaults;
+  const std::string yaml = defaultsYaml();
+  std::set<std::string> names;
+  for (const auto& key : configKeys(defaults)) {
+    EXPECT_TRUE(names.insert(key.name).second) << key.name << " is listed twice";
+    EXPECT_FALSE(key.help.empty()) << key.name << " has no help line";
+    const std::string leaf = key.name.substr(key.name.rfind('.') + 1) + ": ";
+    EXPECT_NE(yaml.find(leaf), std::string::npos) << key.name;
+    EXPECT_NE(yaml.find("# " + key.help), std::string::npos) << key.name;
+  }
+  EXPECT_GT(names.size(), 150u);  // every module's knobs, not a selection
+}
+
+TEST(Config, DefaultsReadBackAsTheStructDefaults) {
+  // Loading the printed defaults changes no field: every value survives the round trip.
+  const AgentConfig loaded = mustLoad({defaultsYaml()});
+  EXPECT_EQ(configYaml(loaded), defaultsYaml());
+  const AgentConfig c;
+  EXPECT_EQ(loaded.broker.consistency.rotation_rad, c.broker.consistency.rotation_rad);
+  EXPECT_EQ(loaded.broker.descriptor.max_height_m, c.broker.descriptor.max_height_m);
+  EXPECT_EQ(loaded.limits.unit_tolerance, c.limits.unit_tolerance);
   // The default keeps DDS on loopback: nothing leaves the host unless configured.
-  EXPECT_EQ(from_file.dds.interfaces, std::vector<std::string>{"127.0.0.1"});
+  EXPECT_EQ(c.dds.interfaces, std::vector<std::string>{"127.0.0.1"});
+}
+
+TEST(Config, NestedStructsAreNestedMaps) {
+  const AgentConfig c = mustLoad({"broker:\n  consistency: {translation_m: 0.2, rotation_deg: 2.0}\n"
+                                  "  registration: {fine: {voxel_search: direct27}}\n"
+                                  "slam: {backend: {window_keyframes: 7}}\n"},
+                                 {"broker.descriptor.max_height_m=2.5"});
+  EXPECT_EQ(c.broker.consistency.translation_m, 0.2);
+  EXPECT_NEAR(c.broker.consistency.rotation_rad, 2.0 * M_PI / 180.0, 1e-15);
+  EXPECT_EQ(c.broker.registration.fine.voxel_search, VoxelSearch::kDirect27);
+  EXPECT_EQ(c.broker.registration.coarse.voxel_search, VoxelSearch::kDirect7);
+  EXPECT_EQ(c.slam.backend.window_keyframes, 7);
+  EXPECT_EQ(c.broker.descriptor.max_height_m, 2.5);
+  EXPECT_EQ(mustFail({}, {"broker.registration.fine.voxel_search=direct9"}),
+            "--set broker.registration.fine.voxel_search: expected direct1, direct7 or direct27, "
+            "got 'direct9'");
+  EXPECT_EQ(mustFail({}, {"broker.consistency_translation_m=0.2"}),
+            "--set: unknown key 'broker.consistency_translation_m'");
 }
 
 TEST(Config, FileThenOverridesTakePrecedence) {
@@ -107,10 +137,28 @@ TEST(Config, WrongTypeIsNamed) {
 }
 
 TEST(Config, BadValuesAreNamed) {
-  EXPECT_EQ(mustFail({}, {"dds.domain_id=300"}), "dds.domain_id: must be in 0..232");
+  EXPECT_EQ(mustFail({}, {"dds.domain_id=300"}), "dds.domain_id: must be in [0, 232]");
   EXPECT_EQ(mustFail({}, {"input.type=rosbag"}), "input.type: must be none, sim or dataset");
   EXPECT_EQ(mustFail({}, {"input.type=dataset"}), "input.path: required when input.type is dataset");
-  EXPECT_EQ(mustFail({}, {"input.rate=-1"}), "input.rate: must be >= 0 (0 = as fast as possible)");
+  EXPECT_EQ(mustFail({}, {"input.type=sim"}), "input.robot: required when input.type is sim");
+  EXPECT_EQ(mustFail({}, {"input.rate=-1"}), "input.rate: must be >= 0");
+  EXPECT_EQ(mustFail({}, {"broker.descriptor_threshold=1"}),
+            "broker.descriptor_threshold: must be in (0, 1)");
+  EXPECT_EQ(mustFail({}, {"broker.min_inlier_ratio=1.5"}), "broker.min_inlier_ratio: must be in [0, 1]");
+  EXPECT_EQ(mustFail({}, {"broker.consistency.rotation_deg=0"}),
+            "broker.consistency.rotation_deg: must be > 0");
+  EXPECT_EQ(mustFail({}, {"slam.keyframer.min_distance_m=0"}),
+            "slam.keyframer.min_distance_m: must be > 0");
+  EXPECT_EQ(mustFail({}, {"publish.descriptor_keyframes=0"}), "publish.descriptor_keyframes: must be >= 1");
+  EXPECT_EQ(mustFail({}, {"fusion.prior_sigma_m=0"}), "fusion.prior_sigma_m: must be > 0");
+  EXPECT_EQ(mustFail({}, {"dds.interfaces=[]"}), "dds.interfaces: must not be empty");
+  EXPECT_EQ(mustFail({}, {"output.dir=\"\""}), "output.dir: must not be empty");
+  EXPECT_EQ(mustFail({}, {"dds.max_instances=0"}), "dds.max_instances: must be > 0");
+  EXPECT_EQ(mustFail({}, {"synthetic.rooms=-1"}), "synthetic.rooms: must be >= 0");
+  EXPECT_EQ(mustFail({}, {"synthetic.geometry_points=500000"}),
+            "synthetic.geometry_points: larger than limits.max_geometry_points");
+  EXPECT_EQ(mustFail({}, {"dds.user_multicast=10.0.0.1"}),
+            "dds.user_multicast: must be empty or an IPv4 multicast address (224.0.0.0/4)");
   EXPECT_EQ(mustFail({}, {"dds.multicast=false"}),
             "dds.initial_peers: required when dds.multicast is false (no way to find peers)");
   EXPECT_EQ(mustFail({}, {"dds.liveliness_lease_s=1.2"}),

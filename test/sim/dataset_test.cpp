@@ -7,7 +7,7 @@
 #include "sim/dataset_io.hpp"
 #include "sim/export.hpp"
 #include "sim/ground_truth.hpp"
-#include "sim/sensor_source.hpp"
+#include "sim/sensor_sources.hpp"
 #include "sim_test_util.hpp"
 
 namespace sgraphs::sim {
@@ -44,7 +44,7 @@ TEST(Dataset, ExportThenReadBackGivesWhatTheSimulatorProduced) {
       EXPECT_NEAR(frame->stamp_s, RobotRun::stamp(frame->index), 1e-9);
       EXPECT_TRUE(frame->T_odom_sensor.matrix().isApprox(run.T_odom_sensor[frame->index].matrix(), 1e-8));
       // The sim source gives every frame; advance it to the same one.
-      std::optional<SensorFrame> sim_frame;
+      std::optional<input::SensorFrame> sim_frame;
       while (sim_index <= frame->index) {
         sim_frame = sim_source->next();
         ASSERT_TRUE(sim_frame);

@@ -4,7 +4,7 @@
 #include "sim/lidar.hpp"
 #include "sim/ground_truth.hpp"
 #include "sim/octree_world.hpp"
-#include "sim/sensor_source.hpp"
+#include "sim/sensor_sources.hpp"
 #include "sim/simulation.hpp"
 
 namespace sgraphs::sim {

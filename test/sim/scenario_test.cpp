@@ -6,7 +6,7 @@
 #include <set>
 
 #include "sim/ground_truth.hpp"
-#include "sim/sensor_source.hpp"
+#include "sim/sensor_sources.hpp"
 #include "sim/simulation.hpp"
 #include "sim_test_util.hpp"
 

@@ -11,6 +11,6 @@ if(TARGET sgraphs_eval)
   target_compile_definitions(slam_eval_test PRIVATE SGRAPHS_EVAL_EXE="$<TARGET_FILE:sgraphs-eval>")
 endif()
 if(TARGET sgraphs_slam_pipeline AND TARGET sgraphs_eval)
-  sgraphs_add_test(slam_e2e_test SOURCES e2e_test.cpp LIBS sgraphs_slam_pipeline sgraphs_eval
+  sgraphs_add_test(slam_e2e_test SOURCES e2e_test.cpp LIBS sgraphs_slam_pipeline sgraphs_sim sgraphs_eval
                    LABELS slam)
 endif()

@@ -236,7 +236,6 @@ SyntheticGraph makeGraph(int keyframes, unsigned seed) {
   room.centre_map = {2.8, 2.2, -1.2};
   s.graph.rooms.push_back(room);
   s.graph.floor_plane = 4;
-  s.graph.plane_fixed.assign(planes.size(), 0);
   return s;
 }
 

@@ -11,6 +11,7 @@
 #include "sim/export.hpp"
 #include "sim/ground_truth.hpp"
 #include "sim/scenario.hpp"
+#include "sim/sensor_sources.hpp"
 #include "sim/simulation.hpp"
 
 namespace sgraphs::slam {
