@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "agent/daemon/config_checks.hpp"
 #include "agent/daemon/config_keys.hpp"
 
 namespace sgraphs::agent {
@@ -19,7 +20,8 @@ constexpr double kDegToRad = M_PI / 180.0;
 
 const std::vector<std::pair<VoxelSearch, std::string>>& voxelSearchNames() {
   static const std::vector<std::pair<VoxelSearch, std::string>> names{
-      {VoxelSearch::kDirect1, "direct1"}, {VoxelSearch::kDirect7, "direct7"},
+      {VoxelSearch::kDirect1, "direct1"},
+      {VoxelSearch::kDirect7, "direct7"},
       {VoxelSearch::kDirect27, "direct27"}};
   return names;
 }
@@ -42,7 +44,8 @@ std::string readScalar(const YAML::Node& node, T* field) {
   if (!node.IsScalar()) return "expected " + typeName<T>();
   // yaml-cpp converts "-1" to an unsigned type by wrapping; negatives are refused here.
   if constexpr (std::is_unsigned_v<T> && !std::is_same_v<T, bool>) {
-    if (!node.Scalar().empty() && node.Scalar()[0] == '-') return "expected " + typeName<T>() + got(node);
+    if (!node.Scalar().empty() && node.Scalar()[0] == '-')
+      return "expected " + typeName<T>() + got(node);
   }
   try {
     *field = node.as<T>();
@@ -79,7 +82,7 @@ struct Reader {
   std::string operator()(DegreesField f) const {
     double deg = 0.0;
     if (auto error = readScalar(node, &deg); !error.empty()) return error;
-    *f.rad = deg * kDegToRad;
+    *f.rad = deg * M_PI / 180.0;  // as the structs write their defaults: round trips exactly
     return "";
   }
   std::string operator()(VoxelSearch* f) const {
@@ -128,8 +131,8 @@ std::string formatString(const std::string& s) {
     plain = plain && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' ||
                       ch == '/' || ch == '-');
   }
-  static const std::vector<std::string> kReserved{"true", "false", "yes", "no", "on", "off",
-                                                  "null", "y", "n"};
+  static const std::vector<std::string> kReserved{"true", "false", "yes", "no", "on",
+                                                  "off",  "null",  "y",   "n"};
   for (const auto& word : kReserved) plain = plain && s != word;
   plain = plain && !std::isdigit(static_cast<unsigned char>(s[0])) && s[0] != '-' && s[0] != '.';
   if (plain) return s;
@@ -144,7 +147,8 @@ std::string formatString(const std::string& s) {
 // A list of strings is plain in flow style when each item is; dotted addresses are.
 std::string formatItem(const std::string& s) {
   bool address = !s.empty();
-  for (const char ch : s) address = address && (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == ':');
+  for (const char ch : s)
+    address = address && (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == ':');
   return address ? s : formatString(s);
 }
 
@@ -172,46 +176,6 @@ struct Formatter {
 
 std::string format(const ConfigField& field) { return std::visit(Formatter{}, field); }
 
-// "" when the field's value is allowed by the range, else why not.
-std::string checkRange(const ConfigField& field, const Range& r) {
-  if (const auto* s = std::get_if<std::string*>(&field)) {
-    if (r.non_empty && (*s)->empty()) return "must not be empty";
-    if (r.one_of.empty()) return "";
-    for (const auto& value : r.one_of) {
-      if (**s == value) return "";
-    }
-    std::string list;
-    for (std::size_t i = 0; i < r.one_of.size(); ++i) {
-      list += (i == 0 ? "" : i + 1 == r.one_of.size() ? " or " : ", ") + r.one_of[i];
-    }
-    return "must be " + list;
-  }
-  if (const auto* list = std::get_if<std::vector<std::string>*>(&field)) {
-    return r.non_empty && (*list)->empty() ? "must not be empty" : "";
-  }
-  double v = 0.0;
-  if (const auto* d = std::get_if<DegreesField>(&field)) {
-    v = *d->rad / kDegToRad;
-  } else if (std::holds_alternative<bool*>(field) || std::holds_alternative<VoxelSearch*>(field)) {
-    return "";
-  } else {
-    std::visit(
-        [&](const auto& f) {
-          using F = std::decay_t<decltype(f)>;
-          if constexpr (std::is_pointer_v<F>) {
-            if constexpr (std::is_arithmetic_v<std::remove_pointer_t<F>>) v = static_cast<double>(*f);
-          }
-        },
-        field);
-  }
-  const bool lo_ok = r.lo_open ? v > r.lo : v >= r.lo;
-  const bool hi_ok = r.hi_open ? v < r.hi : v <= r.hi;
-  if (lo_ok && hi_ok) return "";
-  const std::string lo = formatNumber(r.lo), hi = formatNumber(r.hi);
-  if (std::isinf(r.hi)) return std::string("must be ") + (r.lo_open ? "> " : ">= ") + lo;
-  return "must be in " + std::string(r.lo_open ? "(" : "[") + lo + ", " + hi + (r.hi_open ? ")" : "]");
-}
-
 using KeyIndex = std::map<std::string, const ConfigKey*>;
 
 // Applies a YAML tree: maps nest into dotted keys, anything else is a value.
@@ -228,7 +192,8 @@ std::string apply(const YAML::Node& node, const std::string& prefix, const KeyIn
   if (prefix.empty()) return origin + ": expected a mapping of config keys";
   const auto it = index.find(prefix);
   if (it == index.end()) return origin + ": unknown key '" + prefix + "'";
-  if (auto error = read(node, it->second->field); !error.empty()) return origin + ": " + prefix + ": " + error;
+  if (auto error = read(node, it->second->field); !error.empty())
+    return origin + ": " + prefix + ": " + error;
   return "";
 }
 
@@ -244,7 +209,8 @@ ConfigResult load(const std::vector<std::pair<std::string, std::string>>& docume
     try {
       root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
-      return fail(origin + ": YAML error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+      return fail(origin + ": YAML error at line " + std::to_string(e.mark.line + 1) + ": " +
+                  e.msg);
     }
     if (root.IsNull()) continue;  // an empty file changes nothing
     if (auto error = apply(root, "", index, origin); !error.empty()) return fail(error);
@@ -261,10 +227,12 @@ ConfigResult load(const std::vector<std::pair<std::string, std::string>>& docume
     }
     const auto it = index.find(key);
     if (it == index.end()) return fail("--set: unknown key '" + key + "'");
-    if (auto error = read(value, it->second->field); !error.empty()) return fail("--set " + key + ": " + error);
+    if (auto error = read(value, it->second->field); !error.empty())
+      return fail("--set " + key + ": " + error);
   }
   for (const auto& key : keys) {
-    if (auto error = checkRange(key.field, key.range); !error.empty()) return fail(key.name + ": " + error);
+    if (auto error = checkRange(key.field, key.range); !error.empty())
+      return fail(key.name + ": " + error);
   }
   if (auto error = checkAcrossKeys(config); !error.empty()) return fail(error);
   return ConfigResult{config, ""};
@@ -292,22 +260,26 @@ std::string configYaml(const AgentConfig& config) {
   std::map<std::string, std::string> section_help;
   for (const auto& s : configSections()) section_help[s.prefix] = s.help;
   std::ostringstream out;
-  out << "# Defaults of sgraphs-agent: every key it knows (a key not listed is an error), with its help.\n"
-         "# Order of precedence: these defaults (compiled in), then --config FILE, then --set key=value.\n"
+  out << "# Defaults of sgraphs-agent: every key it knows (a key not listed is an error), with its "
+         "help.\n"
+         "# Order of precedence: these defaults (compiled in), then --config FILE, then --set "
+         "key=value.\n"
          "# Generated by `sgraphs-agent --print-defaults`; test/agent/config_test.cpp checks\n"
          "# configs/agent.yaml against it.\n";
   std::vector<std::string> open;  // the maps the previous key was in
   for (const auto& key : configKeys(copy)) {
     const std::vector<std::string> parts = split(key.name);
     std::size_t common = 0;
-    while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common]) ++common;
+    while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common])
+      ++common;
     open.resize(common);
     for (std::size_t depth = common; depth + 1 < parts.size(); ++depth) {
       if (depth == 0) out << '\n';
       open.push_back(parts[depth]);
       std::string prefix;
       for (const auto& p : open) prefix += (prefix.empty() ? "" : ".") + p;
-      out << commented(std::string(2 * depth, ' ') + parts[depth] + ":", section_help[prefix]) << '\n';
+      out << commented(std::string(2 * depth, ' ') + parts[depth] + ":", section_help[prefix])
+          << '\n';
     }
     const std::string indent(2 * (parts.size() - 1), ' ');
     out << commented(indent + parts.back() + ": " + format(key.field), key.help) << '\n';

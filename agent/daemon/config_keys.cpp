@@ -1,12 +1,14 @@
 #include "agent/daemon/config_keys.hpp"
 
-#include <arpa/inet.h>
-
 namespace sgraphs::agent {
 
 Range anyValue() { return {}; }
-Range atLeast(double lo) { return Range{lo, std::numeric_limits<double>::infinity(), false, false, {}, false}; }
-Range above(double lo) { return Range{lo, std::numeric_limits<double>::infinity(), true, false, {}, false}; }
+Range atLeast(double lo) {
+  return Range{lo, std::numeric_limits<double>::infinity(), false, false, {}, false};
+}
+Range above(double lo) {
+  return Range{lo, std::numeric_limits<double>::infinity(), true, false, {}, false};
+}
 Range within(double lo, double hi) { return Range{lo, hi, false, false, {}, false}; }
 Range openWithin(double lo, double hi) { return Range{lo, hi, true, true, {}, false}; }
 Range oneOf(std::vector<std::string> values) {
@@ -24,188 +26,321 @@ namespace {
 
 using Keys = std::vector<ConfigKey>;
 
+void append(Keys& keys, Keys more) {
+  keys.insert(keys.end(), std::make_move_iterator(more.begin()),
+              std::make_move_iterator(more.end()));
+}
+
 // The broker's two VGICP passes share one settings struct. Its clouds (downsampling and
 // per-point covariances) are prepared with the fine settings, so those two knobs exist only
 // there; the coarse-to-fine step inside align() is unused (the broker runs its own passes).
-void registrationKeys(Keys& keys, const std::string& prefix, RegistrationSettings& s, bool prepares) {
+Keys registrationKeys(const std::string& prefix, RegistrationSettings& s, bool prepares) {
+  Keys keys;
   if (prepares) {
     keys.push_back({prefix + "downsampling_resolution_m", &s.downsampling_resolution_m, anyValue(),
                     "voxel of the clouds before covariances (m); <= 0: none"});
-    keys.push_back({prefix + "num_neighbors", &s.num_neighbors, atLeast(3), "k of the per-point covariances"});
+    keys.push_back(
+        {prefix + "num_neighbors", &s.num_neighbors, atLeast(3), "k of the per-point covariances"});
   }
-  keys.push_back({prefix + "voxel_resolution_m", &s.voxel_resolution_m, above(0), "target Gaussian voxel (m)"});
-  keys.push_back({prefix + "voxel_search", &s.voxel_search, oneOf({"direct1", "direct7", "direct27"}),
+  keys.push_back({prefix + "voxel_resolution_m", &s.voxel_resolution_m, above(0),
+                  "target Gaussian voxel (m)"});
+  keys.push_back({prefix + "voxel_search", &s.voxel_search,
+                  oneOf({"direct1", "direct7", "direct27"}),
                   "voxels searched per point: own, + 6 faces, full 3x3x3"});
-  keys.push_back({prefix + "max_iterations", &s.max_iterations, atLeast(1), "LM iterations (linearisations)"});
+  keys.push_back(
+      {prefix + "max_iterations", &s.max_iterations, atLeast(1), "LM iterations (linearisations)"});
   keys.push_back({prefix + "max_inner_iterations", &s.max_inner_iterations, atLeast(1),
                   "damping increases tried per iteration"});
   keys.push_back({prefix + "lambda", &s.lambda, above(0), "initial LM damping"});
-  keys.push_back({prefix + "rotation_eps_rad", &s.rotation_eps_rad, above(0), "converged below this rotation update (rad) ..."});
-  keys.push_back({prefix + "translation_eps_m", &s.translation_eps_m, above(0), "... and this translation update (m)"});
-  keys.push_back({prefix + "max_correspondence_distance_m", &s.max_correspondence_distance_m, above(0),
-                  "correspondences farther than this are dropped (m); .inf: the voxel bounds them"});
-  keys.push_back({prefix + "num_threads", &s.num_threads, atLeast(1), "threads of the cost reduction"});
+  keys.push_back({prefix + "rotation_eps_rad", &s.rotation_eps_rad, above(0),
+                  "converged below this rotation update (rad) ..."});
+  keys.push_back({prefix + "translation_eps_m", &s.translation_eps_m, above(0),
+                  "... and this translation update (m)"});
+  keys.push_back(
+      {prefix + "max_correspondence_distance_m", &s.max_correspondence_distance_m, above(0),
+       "correspondences farther than this are dropped (m); .inf: the voxel bounds them"});
+  keys.push_back(
+      {prefix + "num_threads", &s.num_threads, atLeast(1), "threads of the cost reduction"});
+  return keys;
 }
 
-void agentKeys(Keys& k, AgentConfig& c) {
-  k.insert(k.end(), {
+Keys agentKeys(AgentConfig& c) {
+  return {
       {"agent.name", &c.agent.name, anyValue(), "unique per robot; empty = the host name"},
-      {"agent.linger_s", &c.agent.linger_s, anyValue(), "after the input ends, serve peers this long (s), then exit; < 0 = until signalled"},
+      {"agent.linger_s", &c.agent.linger_s, anyValue(),
+       "after the input ends, serve peers this long (s), then exit; < 0 = until signalled"},
       {"agent.status_period_s", &c.agent.status_period_s, above(0), "AgentStatus period (s)"},
       {"agent.stats_period_s", &c.agent.stats_period_s, above(0), "stats.json rewrite period (s)"},
-      {"input.type", &c.input.type, oneOf({"none", "sim", "dataset"}), "none (bare peer) | sim | dataset"},
-      {"input.scenario", &c.input.scenario, anyValue(), "input.type sim: built-in name or a scenario file"},
+      {"input.type", &c.input.type, oneOf({"none", "sim", "dataset"}),
+       "none (bare peer) | sim | dataset"},
+      {"input.scenario", &c.input.scenario, anyValue(),
+       "input.type sim: built-in name or a scenario file"},
       {"input.seed", &c.input.seed, anyValue(), "input.type sim: seed of the simulated noise"},
       {"input.robot", &c.input.robot, anyValue(), "which robot of the scenario this agent is"},
-      {"input.path", &c.input.path, anyValue(), "input.type dataset: DIR/<robot> written by `sgraphs-sim export`"},
-      {"input.rate", &c.input.rate, atLeast(0), "replay speed (1 = real time); 0 = as fast as possible"},
-      {"input.start_unix_s", &c.input.start_unix_s, anyValue(), "wall-clock instant of robot time 0, shared by agents started together; 0 = now"},
+      {"input.path", &c.input.path, anyValue(),
+       "input.type dataset: DIR/<robot> written by `sgraphs-sim export`"},
+      {"input.rate", &c.input.rate, atLeast(0),
+       "replay speed (1 = real time); 0 = as fast as possible"},
+      {"input.start_unix_s", &c.input.start_unix_s, anyValue(),
+       "wall-clock instant of robot time 0, shared by agents started together; 0 = now"},
       {"dds.domain_id", &c.dds.domain_id, within(0, 232), "ports 7400 + 250 * domain"},
-      {"dds.shared_memory", &c.dds.shared_memory, anyValue(), "SHM transport beside UDPv4 (off across containers without shared IPC)"},
-      {"dds.multicast", &c.dds.multicast, anyValue(), "multicast discovery; false = initial_peers / discovery_server only"},
-      {"dds.initial_peers", &c.dds.initial_peers, anyValue(), "[\"198.18.0.2\", \"198.18.0.3:7412\"]; no port = the domain's well-known ones"},
-      {"dds.discovery_server", &c.dds.discovery_server, anyValue(), "\"IP:PORT[#ID]\" of a `fastdds discovery` server; \"\" = no server"},
-      {"dds.profiles_file", &c.dds.profiles_file, anyValue(), "Fast DDS XML profiles; its default participant profile replaces the above"},
-      {"dds.interfaces", &c.dds.interfaces, nonEmpty(), "addresses or interface names DDS may use; nothing else is touched"},
-      {"dds.liveliness_lease_s", &c.dds.liveliness_lease_s, above(0), "a silent peer is dropped after this long (s)"},
-      {"dds.bulk_bytes_per_s", &c.dds.bulk_bytes_per_s, above(0), "flow controller rate of room geometry (bytes/s)"},
-      {"dds.max_instances", &c.dds.max_instances, above(0), "rooms / planes per keyed topic (Fast DDS' default of 10 drops writes)"},
-      {"dds.user_multicast", &c.dds.user_multicast, anyValue(), "\"\" = user data unicast per reader; \"239.255.0.2\" = one multicast send"},
-      {"limits.max_descriptor_cells", &c.limits.max_descriptor_cells, anyValue(), "rings x sectors of a peer's descriptor"},
-      {"limits.max_geometry_points", &c.limits.max_geometry_points, anyValue(), "points of a peer's RoomGeometry"},
-      {"limits.max_alignment_rooms", &c.limits.max_alignment_rooms, anyValue(), "room pairs of a peer's Alignment"},
-      {"limits.unit_tolerance", &c.limits.unit_tolerance, above(0), "| |n| - 1 | allowed for normals and quaternions"},
-      {"publish.angle_deg", &c.publish.angle_deg, anyValue(), "a plane normal turned more than this"},
-      {"publish.distance_m", &c.publish.distance_m, anyValue(), "a plane offset / room centre moved more than this (m)"},
+      {"dds.shared_memory", &c.dds.shared_memory, anyValue(),
+       "SHM transport beside UDPv4 (off across containers without shared IPC)"},
+      {"dds.multicast", &c.dds.multicast, anyValue(),
+       "multicast discovery; false = initial_peers / discovery_server only"},
+      {"dds.initial_peers", &c.dds.initial_peers, anyValue(),
+       "[\"198.18.0.2\", \"198.18.0.3:7412\"]; no port = the domain's well-known ones"},
+      {"dds.discovery_server", &c.dds.discovery_server, anyValue(),
+       "\"IP:PORT[#ID]\" of a `fastdds discovery` server; \"\" = no server"},
+      {"dds.profiles_file", &c.dds.profiles_file, anyValue(),
+       "Fast DDS XML profiles; its default participant profile replaces the above"},
+      {"dds.interfaces", &c.dds.interfaces, nonEmpty(),
+       "addresses or interface names DDS may use; nothing else is touched"},
+      {"dds.liveliness_lease_s", &c.dds.liveliness_lease_s, above(0),
+       "a silent peer is dropped after this long (s)"},
+      {"dds.bulk_bytes_per_s", &c.dds.bulk_bytes_per_s, above(0),
+       "flow controller rate of room geometry (bytes/s)"},
+      {"dds.max_instances", &c.dds.max_instances, above(0),
+       "rooms / planes per keyed topic (Fast DDS' default of 10 drops writes)"},
+      {"dds.user_multicast", &c.dds.user_multicast, anyValue(),
+       "\"\" = user data unicast per reader; \"239.255.0.2\" = one multicast send"},
+      {"limits.max_descriptor_cells", &c.limits.max_descriptor_cells, anyValue(),
+       "rings x sectors of a peer's descriptor"},
+      {"limits.max_geometry_points", &c.limits.max_geometry_points, anyValue(),
+       "points of a peer's RoomGeometry"},
+      {"limits.max_alignment_rooms", &c.limits.max_alignment_rooms, anyValue(),
+       "room pairs of a peer's Alignment"},
+      {"limits.unit_tolerance", &c.limits.unit_tolerance, above(0),
+       "| |n| - 1 | allowed for normals and quaternions"},
+      {"publish.angle_deg", &c.publish.angle_deg, anyValue(),
+       "a plane normal turned more than this"},
+      {"publish.distance_m", &c.publish.distance_m, anyValue(),
+       "a plane offset / room centre moved more than this (m)"},
       {"publish.extent_m", &c.publish.extent_m, anyValue(), "an extent changed more than this (m)"},
-      {"publish.descriptor_keyframes", &c.publish.descriptor_keyframes, atLeast(1), "rebuild a room's descriptor after this many new keyframes in it"},
-      {"publish.descriptor_growth", &c.publish.descriptor_growth, atLeast(0), "... and this fraction more keyframes than its last revision had"},
-      {"publish.descriptor_shift_m", &c.publish.descriptor_shift_m, anyValue(), "... or when its centre moved more than this (m)"},
-      {"publish.room_keyframe_voxel_m", &c.publish.room_keyframe_voxel_m, above(0), "voxel of the room keyframe (union of the room's keyframe clouds)"},
-      {"publish.broker_period_s", &c.publish.broker_period_s, above(0), "one Graph Broker matching round per this many wall seconds"},
-      {"fusion.prior_sigma_m", &c.fusion.refine.prior_sigma_m, above(0), "the broker's (VGICP) estimate as prior: its largest translational sigma"},
-      {"fusion.prior_sigma_deg", &c.fusion.refine.prior_sigma_deg, above(0), "... and at least this rotational sigma"},
-      {"fusion.room_distance_m", &c.fusion.refine.room_distance_m, above(0), "a peer room is ours when the centres are closer than this (XY)"},
-      {"fusion.room_sigma_m", &c.fusion.refine.room_sigma_m, above(0), "weight of a room-room factor (both maps' errors)"},
-      {"fusion.plane_sigma_m", &c.fusion.refine.plane_sigma_m, above(0), "weight of a wall-wall factor: offset ..."},
+      {"publish.descriptor_keyframes", &c.publish.descriptor_keyframes, atLeast(1),
+       "rebuild a room's descriptor after this many new keyframes in it"},
+      {"publish.descriptor_growth", &c.publish.descriptor_growth, atLeast(0),
+       "... and this fraction more keyframes than its last revision had"},
+      {"publish.descriptor_shift_m", &c.publish.descriptor_shift_m, anyValue(),
+       "... or when its centre moved more than this (m)"},
+      {"publish.room_keyframe_voxel_m", &c.publish.room_keyframe_voxel_m, above(0),
+       "voxel of the room keyframe (union of the room's keyframe clouds)"},
+      {"publish.broker_period_s", &c.publish.broker_period_s, above(0),
+       "one Graph Broker matching round per this many wall seconds"},
+      {"fusion.prior_sigma_m", &c.fusion.refine.prior_sigma_m, above(0),
+       "the broker's (VGICP) estimate as prior: its largest translational sigma"},
+      {"fusion.prior_sigma_deg", &c.fusion.refine.prior_sigma_deg, above(0),
+       "... and at least this rotational sigma"},
+      {"fusion.room_distance_m", &c.fusion.refine.room_distance_m, above(0),
+       "a peer room is ours when the centres are closer than this (XY)"},
+      {"fusion.room_sigma_m", &c.fusion.refine.room_sigma_m, above(0),
+       "weight of a room-room factor (both maps' errors)"},
+      {"fusion.plane_sigma_m", &c.fusion.refine.plane_sigma_m, above(0),
+       "weight of a wall-wall factor: offset ..."},
       {"fusion.plane_sigma_deg", &c.fusion.refine.plane_sigma_deg, above(0), "... and normal"},
-      {"fusion.republish_m", &c.fusion.republish_m, anyValue(), "our refined alignment goes out again when it moved more than this"},
+      {"fusion.republish_m", &c.fusion.republish_m, anyValue(),
+       "our refined alignment goes out again when it moved more than this"},
       {"fusion.republish_deg", &c.fusion.republish_deg, anyValue(), "... or turned more than this"},
-  });
+  };
 }
 
-void slamKeys(Keys& k, slam::SlamConfig& s) {
-  k.insert(k.end(), {
-      {"slam.keyframer.min_distance_m", &s.keyframer.min_distance_m, above(0), "new keyframe after this much travel (m)"},
-      {"slam.keyframer.min_angle_deg", &s.keyframer.min_angle_deg, anyValue(), "... or this much rotation"},
-      {"slam.planes.min_range_m", &s.planes.min_range_m, atLeast(0), "crop: drop points closer than this (robot body, m)"},
-      {"slam.planes.max_range_m", &s.planes.max_range_m, above(0), "crop: drop points farther than this (m)"},
-      {"slam.planes.voxel_m", &s.planes.voxel_m, above(0), "keyframe cloud downsampling before RANSAC (m)"},
-      {"slam.planes.ransac_distance_m", &s.planes.ransac_distance_m, above(0), "inlier band of a plane (m)"},
-      {"slam.planes.ransac_iterations", &s.planes.ransac_iterations, atLeast(1), "samples per plane"},
-      {"slam.planes.min_remaining_points", &s.planes.min_remaining_points, atLeast(3), "stop sequential RANSAC below this many points"},
+Keys slamKeys(slam::SlamConfig& s) {
+  return {
+      {"slam.keyframer.min_distance_m", &s.keyframer.min_distance_m, above(0),
+       "new keyframe after this much travel (m)"},
+      {"slam.keyframer.min_angle_deg", &s.keyframer.min_angle_deg, anyValue(),
+       "... or this much rotation"},
+      {"slam.planes.min_range_m", &s.planes.min_range_m, atLeast(0),
+       "crop: drop points closer than this (robot body, m)"},
+      {"slam.planes.max_range_m", &s.planes.max_range_m, above(0),
+       "crop: drop points farther than this (m)"},
+      {"slam.planes.voxel_m", &s.planes.voxel_m, above(0),
+       "keyframe cloud downsampling before RANSAC (m)"},
+      {"slam.planes.ransac_distance_m", &s.planes.ransac_distance_m, above(0),
+       "inlier band of a plane (m)"},
+      {"slam.planes.ransac_iterations", &s.planes.ransac_iterations, atLeast(1),
+       "samples per plane"},
+      {"slam.planes.min_remaining_points", &s.planes.min_remaining_points, atLeast(3),
+       "stop sequential RANSAC below this many points"},
       {"slam.planes.max_planes", &s.planes.max_planes, atLeast(1), "planes per keyframe"},
-      {"slam.planes.min_inliers_vertical", &s.planes.min_inliers_vertical, atLeast(3), "a wall needs at least this many inliers"},
-      {"slam.planes.min_inliers_horizontal", &s.planes.min_inliers_horizontal, atLeast(3), "floor / ceiling need more (large and flat)"},
-      {"slam.planes.axis_tolerance_deg", &s.planes.axis_tolerance_deg, above(0), "normal within this of vertical / horizontal"},
-      {"slam.planes.cluster_gap_m", &s.planes.cluster_gap_m, above(0), "gap along a wall that splits it into segments (m)"},
-      {"slam.planes.split_gap_m", &s.planes.split_gap_m, above(0), "wider gaps (more than a doorway) make separate detections (m)"},
-      {"slam.planes.min_segment_points", &s.planes.min_segment_points, atLeast(1), "segments with fewer points are noise"},
-      {"slam.planes.min_wall_length_m", &s.planes.min_wall_length_m, atLeast(0), "a wall detection spans at least this in total (m)"},
-      {"slam.planes.random_seed", &s.planes.random_seed, anyValue(), "RANSAC seed: replays are deterministic"},
-      {"slam.plane_mapper.sigma_angle_deg", &s.plane_mapper.sigma_angle_deg, above(0), "expected normal error of a detection in the map"},
-      {"slam.plane_mapper.sigma_distance_m", &s.plane_mapper.sigma_distance_m, above(0), "expected offset error at the detection's centroid (m)"},
-      {"slam.plane_mapper.max_mahalanobis", &s.plane_mapper.max_mahalanobis, above(0), "association gate on the normalised plane error"},
-      {"slam.plane_mapper.min_overlap_m", &s.plane_mapper.min_overlap_m, anyValue(), "extents must overlap by this: collinear walls of neighbouring rooms stay two (m)"},
-      {"slam.plane_mapper.overlap_margin_m", &s.plane_mapper.overlap_margin_m, atLeast(0), "tolerance when intersecting extents (m)"},
-      {"slam.rooms.min_room_width_m", &s.rooms.min_room_width_m, above(0), "four-wall rooms: opposing walls at least this apart (m)"},
-      {"slam.rooms.min_corridor_width_m", &s.rooms.min_corridor_width_m, above(0), "two-wall rooms (corridors) (m)"},
-      {"slam.rooms.max_room_width_m", &s.rooms.max_room_width_m, above(0), "opposing walls at most this apart (m)"},
-      {"slam.rooms.parallel_tolerance_deg", &s.rooms.parallel_tolerance_deg, above(0), "opposing normals within this of antiparallel"},
-      {"slam.rooms.min_wall_overlap_m", &s.rooms.min_wall_overlap_m, atLeast(0), "the two walls of a pair face each other this long (m)"},
-      {"slam.rooms.min_keyframes_inside", &s.rooms.min_keyframes_inside, atLeast(0), "free space confirmed by this many keyframes of our path"},
-      {"slam.rooms.corridor_min_aspect", &s.rooms.corridor_min_aspect, above(0), "two-wall room: overlap length >= aspect x width"},
-      {"slam.rooms.centre_margin_m", &s.rooms.centre_margin_m, atLeast(0), "a four-wall centre lies inside both pairs' spans by this (m)"},
-      {"slam.rooms.min_wall_fraction", &s.rooms.min_wall_fraction, within(0, 1), "a four-wall room's wall covers this much of its side"},
-      {"slam.room_mapper.max_centre_distance_m", &s.room_mapper.max_centre_distance_m, above(0), "association: same floor, centres closer than this (m) ..."},
-      {"slam.room_mapper.min_shared_planes", &s.room_mapper.min_shared_planes, atLeast(0), "... and at least this many planes in common"},
-      {"slam.room_mapper.min_updates_to_keep", &s.room_mapper.min_updates_to_keep, atLeast(1), "a room detected this often stays when later missed"},
-      {"slam.backend.window_keyframes", &s.backend.window_keyframes, atLeast(1), "windowed optimisation: the most recent keyframes"},
-      {"slam.backend.full_every_keyframes", &s.backend.full_every_keyframes, atLeast(1), "a full optimisation every this many keyframes"},
-      {"slam.backend.max_iterations_window", &s.backend.max_iterations_window, atLeast(1), "Ceres iterations of a windowed optimisation"},
-      {"slam.backend.max_iterations_full", &s.backend.max_iterations_full, atLeast(1), "Ceres iterations of a full optimisation"},
-      {"slam.backend.odom_sigma_translation_per_m", &s.backend.odom_sigma_translation_per_m, above(0), "odometry noise: position per metre travelled (m/m)"},
-      {"slam.backend.odom_sigma_yaw_per_m_deg", &s.backend.odom_sigma_yaw_per_m_deg, above(0), "... yaw per metre travelled (deg/m)"},
-      {"slam.backend.odom_sigma_roll_pitch_deg", &s.backend.odom_sigma_roll_pitch_deg, above(0), "... roll and pitch per edge (gravity-aligned odometry)"},
-      {"slam.backend.odom_min_sigma_translation_m", &s.backend.odom_min_sigma_translation_m, above(0), "floor of an edge's position sigma (m)"},
-      {"slam.backend.odom_min_sigma_rotation_deg", &s.backend.odom_min_sigma_rotation_deg, above(0), "floor of an edge's rotation sigma"},
-      {"slam.backend.plane_sigma_angle_deg", &s.backend.plane_sigma_angle_deg, above(0), "pose-plane factor: normal angles ..."},
-      {"slam.backend.plane_sigma_distance_m", &s.backend.plane_sigma_distance_m, above(0), "... and offset (m)"},
-      {"slam.backend.plane_huber", &s.backend.plane_huber, above(0), "Huber scale on the whitened pose-plane residual"},
-      {"slam.backend.room_sigma_m", &s.backend.room_sigma_m, above(0), "room factors: mid-plane residual (m)"},
-      {"slam.backend.room_huber", &s.backend.room_huber, above(0), "Huber scale of the room factors"},
-      {"slam.backend.floor_sigma_m", &s.backend.floor_sigma_m, above(0), "floor-room factor: room origin on the floor plane (m)"},
-      {"slam.backend.asynchronous", &s.backend.asynchronous, anyValue(), "optimise on a worker thread (true) or in line (deterministic replays)"},
-  });
+      {"slam.planes.min_inliers_vertical", &s.planes.min_inliers_vertical, atLeast(3),
+       "a wall needs at least this many inliers"},
+      {"slam.planes.min_inliers_horizontal", &s.planes.min_inliers_horizontal, atLeast(3),
+       "floor / ceiling need more (large and flat)"},
+      {"slam.planes.axis_tolerance_deg", &s.planes.axis_tolerance_deg, above(0),
+       "normal within this of vertical / horizontal"},
+      {"slam.planes.cluster_gap_m", &s.planes.cluster_gap_m, above(0),
+       "gap along a wall that splits it into segments (m)"},
+      {"slam.planes.split_gap_m", &s.planes.split_gap_m, above(0),
+       "wider gaps (more than a doorway) make separate detections (m)"},
+      {"slam.planes.min_segment_points", &s.planes.min_segment_points, atLeast(1),
+       "segments with fewer points are noise"},
+      {"slam.planes.min_wall_length_m", &s.planes.min_wall_length_m, atLeast(0),
+       "a wall detection spans at least this in total (m)"},
+      {"slam.planes.random_seed", &s.planes.random_seed, anyValue(),
+       "RANSAC seed: replays are deterministic"},
+      {"slam.plane_mapper.sigma_angle_deg", &s.plane_mapper.sigma_angle_deg, above(0),
+       "expected normal error of a detection in the map"},
+      {"slam.plane_mapper.sigma_distance_m", &s.plane_mapper.sigma_distance_m, above(0),
+       "expected offset error at the detection's centroid (m)"},
+      {"slam.plane_mapper.max_mahalanobis", &s.plane_mapper.max_mahalanobis, above(0),
+       "association gate on the normalised plane error"},
+      {"slam.plane_mapper.min_overlap_m", &s.plane_mapper.min_overlap_m, anyValue(),
+       "extents must overlap by this: collinear walls of neighbouring rooms stay two (m)"},
+      {"slam.plane_mapper.overlap_margin_m", &s.plane_mapper.overlap_margin_m, atLeast(0),
+       "tolerance when intersecting extents (m)"},
+      {"slam.rooms.min_room_width_m", &s.rooms.min_room_width_m, above(0),
+       "four-wall rooms: opposing walls at least this apart (m)"},
+      {"slam.rooms.min_corridor_width_m", &s.rooms.min_corridor_width_m, above(0),
+       "two-wall rooms (corridors) (m)"},
+      {"slam.rooms.max_room_width_m", &s.rooms.max_room_width_m, above(0),
+       "opposing walls at most this apart (m)"},
+      {"slam.rooms.parallel_tolerance_deg", &s.rooms.parallel_tolerance_deg, above(0),
+       "opposing normals within this of antiparallel"},
+      {"slam.rooms.min_wall_overlap_m", &s.rooms.min_wall_overlap_m, atLeast(0),
+       "the two walls of a pair face each other this long (m)"},
+      {"slam.rooms.min_keyframes_inside", &s.rooms.min_keyframes_inside, atLeast(0),
+       "free space confirmed by this many keyframes of our path"},
+      {"slam.rooms.corridor_min_aspect", &s.rooms.corridor_min_aspect, above(0),
+       "two-wall room: overlap length >= aspect x width"},
+      {"slam.rooms.centre_margin_m", &s.rooms.centre_margin_m, atLeast(0),
+       "a four-wall centre lies inside both pairs' spans by this (m)"},
+      {"slam.rooms.min_wall_fraction", &s.rooms.min_wall_fraction, within(0, 1),
+       "a four-wall room's wall covers this much of its side"},
+      {"slam.room_mapper.max_centre_distance_m", &s.room_mapper.max_centre_distance_m, above(0),
+       "association: same floor, centres closer than this (m) ..."},
+      {"slam.room_mapper.min_shared_planes", &s.room_mapper.min_shared_planes, atLeast(0),
+       "... and at least this many planes in common"},
+      {"slam.room_mapper.min_updates_to_keep", &s.room_mapper.min_updates_to_keep, atLeast(1),
+       "a room detected this often stays when later missed"},
+      {"slam.backend.window_keyframes", &s.backend.window_keyframes, atLeast(1),
+       "windowed optimisation: the most recent keyframes"},
+      {"slam.backend.full_every_keyframes", &s.backend.full_every_keyframes, atLeast(1),
+       "a full optimisation every this many keyframes"},
+      {"slam.backend.max_iterations_window", &s.backend.max_iterations_window, atLeast(1),
+       "Ceres iterations of a windowed optimisation"},
+      {"slam.backend.max_iterations_full", &s.backend.max_iterations_full, atLeast(1),
+       "Ceres iterations of a full optimisation"},
+      {"slam.backend.odom_sigma_translation_per_m", &s.backend.odom_sigma_translation_per_m,
+       above(0), "odometry noise: position per metre travelled (m/m)"},
+      {"slam.backend.odom_sigma_yaw_per_m_deg", &s.backend.odom_sigma_yaw_per_m_deg, above(0),
+       "... yaw per metre travelled (deg/m)"},
+      {"slam.backend.odom_sigma_roll_pitch_deg", &s.backend.odom_sigma_roll_pitch_deg, above(0),
+       "... roll and pitch per edge (gravity-aligned odometry)"},
+      {"slam.backend.odom_min_sigma_translation_m", &s.backend.odom_min_sigma_translation_m,
+       above(0), "floor of an edge's position sigma (m)"},
+      {"slam.backend.odom_min_sigma_rotation_deg", &s.backend.odom_min_sigma_rotation_deg, above(0),
+       "floor of an edge's rotation sigma"},
+      {"slam.backend.plane_sigma_angle_deg", &s.backend.plane_sigma_angle_deg, above(0),
+       "pose-plane factor: normal angles ..."},
+      {"slam.backend.plane_sigma_distance_m", &s.backend.plane_sigma_distance_m, above(0),
+       "... and offset (m)"},
+      {"slam.backend.plane_huber", &s.backend.plane_huber, above(0),
+       "Huber scale on the whitened pose-plane residual"},
+      {"slam.backend.room_sigma_m", &s.backend.room_sigma_m, above(0),
+       "room factors: mid-plane residual (m)"},
+      {"slam.backend.room_huber", &s.backend.room_huber, above(0),
+       "Huber scale of the room factors"},
+      {"slam.backend.floor_sigma_m", &s.backend.floor_sigma_m, above(0),
+       "floor-room factor: room origin on the floor plane (m)"},
+      {"slam.backend.asynchronous", &s.backend.asynchronous, anyValue(),
+       "optimise on a worker thread (true) or in line (deterministic replays)"},
+  };
 }
 
-void brokerKeys(Keys& k, broker::BrokerConfig& b) {
-  k.insert(k.end(), {
+Keys brokerKeys(broker::BrokerConfig& b) {
+  Keys k{
       {"broker.descriptor.rings", &b.descriptor.rings, atLeast(1), "Scan Context rings"},
       {"broker.descriptor.sectors", &b.descriptor.sectors, atLeast(1), "Scan Context sectors"},
-      {"broker.descriptor.max_radius_m", &b.descriptor.max_radius_m, above(0), "points farther from the room centre are dropped (m)"},
-      {"broker.descriptor.height_offset_m", &b.descriptor.height_offset_m, above(0), "added to the max height so occupied cells are > 0 (m)"},
-      {"broker.descriptor.max_height_m", &b.descriptor.max_height_m, above(0), "points above this (room frame) are ignored (m); .inf: none"},
-      {"broker.descriptor_threshold", &b.descriptor_threshold, openWithin(0, 1), "Scan Context distance below which rooms are candidates"},
-      {"broker.candidates_per_room", &b.candidates_per_room, atLeast(1), "ring-key neighbours examined per peer room"},
-      {"broker.max_size_difference_m", &b.max_size_difference_m, atLeast(0), "room extents (sorted) agree within this (m)"},
-      {"broker.square_tolerance_m", &b.square_tolerance_m, atLeast(0), "|size_x - size_y| below this: the quarter turns are tried too (m)"},
-      {"broker.geometry_voxel_m", &b.geometry_voxel_m, above(0), "voxel of the room geometry sent to a peer that asks (m)"},
-      {"broker.geometry_resolution_m", &b.geometry_resolution_m, above(0), "quantisation step of the sent points (m)"},
-      {"broker.max_geometry_bytes", &b.max_geometry_bytes, above(0), "larger RoomGeometry samples from peers are rejected"},
-      {"broker.geometry_retry_s", &b.geometry_retry_s, atLeast(0), "ask again when no answer came within this (s)"},
-      {"broker.max_geometry_requests", &b.max_geometry_requests, atLeast(1), "requests per peer room revision"},
-      {"broker.geometry_refresh_s", &b.geometry_refresh_s, atLeast(0), "ask again for a room's geometry only when its revision is this much newer (robot s)"},
-      {"broker.geometry_share_s", &b.geometry_share_s, atLeast(0), "one answer per room revision serves every request within this (s)"},
-  });
-  registrationKeys(k, "broker.registration.coarse.", b.registration.coarse, false);
-  registrationKeys(k, "broker.registration.fine.", b.registration.fine, true);
-  k.insert(k.end(), {
-      {"broker.max_fitness", &b.max_fitness, above(0), "VGICP fitness d_t (mean Mahalanobis term of the fine pass)"},
-      {"broker.min_inlier_ratio", &b.min_inlier_ratio, within(0, 1), "peer points within the fine correspondence distance of ours"},
-      {"broker.min_containment_ratio", &b.min_containment_ratio, within(0, 1), "four-wall rooms: max(forward, reverse) inlier ratio at least this"},
-      {"broker.max_centre_offset_m", &b.max_centre_offset_m, above(0), "|t| of T_selfroom_peerroom at most this (m)"},
-      {"broker.max_tilt_deg", &b.max_tilt_deg, above(0), "roll / pitch of T_selfroom_peerroom at most this (gravity)"},
-      {"broker.min_translation_eigen_ratio", &b.min_translation_eigen_ratio, atLeast(0), "min / max eigenvalue of H's translation block: below, the match slides"},
-      {"broker.yaw_clear_winner_outlier_factor", &b.yaw_clear_winner_outlier_factor, atLeast(1), "a yaw wins outright when the runner-up leaves this many times more outliers ..."},
-      {"broker.yaw_clear_winner_gap", &b.yaw_clear_winner_gap, atLeast(0), "... and its inlier ratio is at least this lower"},
-      {"broker.consistency.translation_m", &b.consistency.translation_m, above(0), "two T_self_peer agree within this (m) ..."},
-      {"broker.consistency.rotation_deg", DegreesField{&b.consistency.rotation_rad}, above(0), "... and this"},
-      {"broker.consistency.distinct_factor", &b.consistency.distinct_factor, atLeast(1), "hypotheses farther than factor x tolerance compete"},
-      {"broker.consistency.min_support", &b.consistency.min_support, atLeast(1), "room matches needed to accept"},
-      {"broker.consistency.runner_up_ratio", &b.consistency.runner_up_ratio, within(0, 1), "accept only if a competing hypothesis has support < ratio x the best's"},
-      {"broker.consistency.min_support_repetitive", &b.consistency.min_support_repetitive, atLeast(1), "a set with a twin room needs this support and no rival"},
-      {"broker.min_rooms_each", &b.min_rooms_each, atLeast(1), "nothing is accepted before both agents have this many four-wall rooms"},
-      {"broker.max_rejected_kept", &b.max_rejected_kept, atLeast(1), "about this many recent rejected candidates are kept for stats"},
-  });
+      {"broker.descriptor.max_radius_m", &b.descriptor.max_radius_m, above(0),
+       "points farther from the room centre are dropped (m)"},
+      {"broker.descriptor.height_offset_m", &b.descriptor.height_offset_m, above(0),
+       "added to the max height so occupied cells are > 0 (m)"},
+      {"broker.descriptor.max_height_m", &b.descriptor.max_height_m, above(0),
+       "points above this (room frame) are ignored (m); .inf: none"},
+      {"broker.descriptor_threshold", &b.descriptor_threshold, openWithin(0, 1),
+       "Scan Context distance below which rooms are candidates"},
+      {"broker.candidates_per_room", &b.candidates_per_room, atLeast(1),
+       "ring-key neighbours examined per peer room"},
+      {"broker.max_size_difference_m", &b.max_size_difference_m, atLeast(0),
+       "room extents (sorted) agree within this (m)"},
+      {"broker.square_tolerance_m", &b.square_tolerance_m, atLeast(0),
+       "|size_x - size_y| below this: the quarter turns are tried too (m)"},
+      {"broker.geometry_voxel_m", &b.geometry_voxel_m, above(0),
+       "voxel of the room geometry sent to a peer that asks (m)"},
+      {"broker.geometry_resolution_m", &b.geometry_resolution_m, above(0),
+       "quantisation step of the sent points (m)"},
+      {"broker.max_geometry_bytes", &b.max_geometry_bytes, above(0),
+       "larger RoomGeometry samples from peers are rejected"},
+      {"broker.geometry_retry_s", &b.geometry_retry_s, atLeast(0),
+       "ask again when no answer came within this (s)"},
+      {"broker.max_geometry_requests", &b.max_geometry_requests, atLeast(1),
+       "requests per peer room revision"},
+      {"broker.geometry_refresh_s", &b.geometry_refresh_s, atLeast(0),
+       "ask again for a room's geometry only when its revision is this much newer (robot s)"},
+      {"broker.geometry_share_s", &b.geometry_share_s, atLeast(0),
+       "one answer per room revision serves every request within this (s)"},
+  };
+  append(k, registrationKeys("broker.registration.coarse.", b.registration.coarse, false));
+  append(k, registrationKeys("broker.registration.fine.", b.registration.fine, true));
+  append(k, {
+                {"broker.max_fitness", &b.max_fitness, above(0),
+                 "VGICP fitness d_t (mean Mahalanobis term of the fine pass)"},
+                {"broker.min_inlier_ratio", &b.min_inlier_ratio, within(0, 1),
+                 "peer points within the fine correspondence distance of ours"},
+                {"broker.min_containment_ratio", &b.min_containment_ratio, within(0, 1),
+                 "four-wall rooms: max(forward, reverse) inlier ratio at least this"},
+                {"broker.max_centre_offset_m", &b.max_centre_offset_m, above(0),
+                 "|t| of T_selfroom_peerroom at most this (m)"},
+                {"broker.max_tilt_deg", &b.max_tilt_deg, above(0),
+                 "roll / pitch of T_selfroom_peerroom at most this (gravity)"},
+                {"broker.min_translation_eigen_ratio", &b.min_translation_eigen_ratio, atLeast(0),
+                 "min / max eigenvalue of H's translation block: below, the match slides"},
+                {"broker.yaw_clear_winner_outlier_factor", &b.yaw_clear_winner_outlier_factor,
+                 atLeast(1),
+                 "a yaw wins outright when the runner-up leaves this many times more outliers ..."},
+                {"broker.yaw_clear_winner_gap", &b.yaw_clear_winner_gap, atLeast(0),
+                 "... and its inlier ratio is at least this lower"},
+                {"broker.consistency.translation_m", &b.consistency.translation_m, above(0),
+                 "two T_self_peer agree within this (m) ..."},
+                {"broker.consistency.rotation_deg", DegreesField{&b.consistency.rotation_rad},
+                 above(0), "... and this"},
+                {"broker.consistency.distinct_factor", &b.consistency.distinct_factor, atLeast(1),
+                 "hypotheses farther than factor x tolerance compete"},
+                {"broker.consistency.min_support", &b.consistency.min_support, atLeast(1),
+                 "room matches needed to accept"},
+                {"broker.consistency.runner_up_ratio", &b.consistency.runner_up_ratio, within(0, 1),
+                 "accept only if a competing hypothesis has support < ratio x the best's"},
+                {"broker.consistency.min_support_repetitive", &b.consistency.min_support_repetitive,
+                 atLeast(1), "a set with a twin room needs this support and no rival"},
+                {"broker.min_rooms_each", &b.min_rooms_each, atLeast(1),
+                 "nothing is accepted before both agents have this many four-wall rooms"},
+                {"broker.max_rejected_kept", &b.max_rejected_kept, atLeast(1),
+                 "about this many recent rejected candidates are kept for stats"},
+            });
+  return k;
 }
 
 }  // namespace
 
 std::vector<ConfigKey> configKeys(AgentConfig& c) {
-  Keys keys;
-  agentKeys(keys, c);
-  slamKeys(keys, c.slam);
-  brokerKeys(keys, c.broker);
-  keys.insert(keys.end(), {
-      {"output.dir", &c.output.dir, nonEmpty(), "trajectory.tum, map.json, stats.json, ... land here"},
-      {"log.level", &c.log.level, oneOf({"trace", "debug", "info", "warn", "error", "off"}), "spdlog level"},
-      {"log.file", &c.log.file, anyValue(), "also log here when set"},
-      {"synthetic.rooms", &c.synthetic.rooms, atLeast(0), "RoomDescriptor + RoomVertex samples"},
-      {"synthetic.planes", &c.synthetic.planes, atLeast(0), "PlaneVertex samples"},
-      {"synthetic.geometry_points", &c.synthetic.geometry_points, atLeast(0), "size of the RoomGeometry answered to a request"},
-      {"synthetic.request_geometry", &c.synthetic.request_geometry, anyValue(), "ask each peer for the geometry of its first room"},
-  });
+  Keys keys = agentKeys(c);
+  append(keys, slamKeys(c.slam));
+  append(keys, brokerKeys(c.broker));
+  append(keys, {
+                   {"output.dir", &c.output.dir, nonEmpty(),
+                    "trajectory.tum, map.json, stats.json, ... land here"},
+                   {"log.level", &c.log.level,
+                    oneOf({"trace", "debug", "info", "warn", "error", "off"}), "trace | debug | info | warn | error | off"},
+                   {"log.file", &c.log.file, anyValue(), "also log here when set"},
+                   {"synthetic.rooms", &c.synthetic.rooms, atLeast(0),
+                    "RoomDescriptor + RoomVertex samples"},
+                   {"synthetic.planes", &c.synthetic.planes, atLeast(0), "PlaneVertex samples"},
+                   {"synthetic.geometry_points", &c.synthetic.geometry_points, atLeast(0),
+                    "size of the RoomGeometry answered to a request"},
+                   {"synthetic.request_geometry", &c.synthetic.request_geometry, anyValue(),
+                    "ask each peer for the geometry of its first room"},
+               });
   return keys;
 }
 
@@ -230,28 +365,6 @@ const std::vector<ConfigSection>& configSections() {
       {"synthetic", "transport test input: publish made-up samples"},
   };
   return sections;
-}
-
-std::string checkAcrossKeys(const AgentConfig& c) {
-  if (c.input.type == "dataset" && c.input.path.empty()) return "input.path: required when input.type is dataset";
-  if (c.input.type == "sim" && c.input.robot.empty()) return "input.robot: required when input.type is sim";
-  if (!c.dds.user_multicast.empty()) {
-    in_addr group{};
-    if (inet_pton(AF_INET, c.dds.user_multicast.c_str(), &group) != 1 || (ntohl(group.s_addr) >> 28) != 0xE) {
-      return "dds.user_multicast: must be empty or an IPv4 multicast address (224.0.0.0/4)";
-    }
-  }
-  if (!c.dds.multicast && c.dds.initial_peers.empty() && c.dds.discovery_server.empty()) {
-    return "dds.initial_peers: required when dds.multicast is false (no way to find peers)";
-  }
-  if (c.dds.liveliness_lease_s < 1.5 * c.agent.status_period_s) {
-    // Each status sample renews the lease: a shorter lease would drop live peers.
-    return "dds.liveliness_lease_s: must be at least 1.5 x agent.status_period_s";
-  }
-  if (c.synthetic.geometry_points > static_cast<std::int64_t>(c.limits.max_geometry_points)) {
-    return "synthetic.geometry_points: larger than limits.max_geometry_points";
-  }
-  return "";
 }
 
 }  // namespace sgraphs::agent

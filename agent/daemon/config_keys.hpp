@@ -57,8 +57,4 @@ struct ConfigSection {
 std::vector<ConfigKey> configKeys(AgentConfig& config);
 const std::vector<ConfigSection>& configSections();
 
-// Rules between keys (and formats) that one key's range does not express. Returns "" or
-// "key: what is wrong", naming the key to change.
-std::string checkAcrossKeys(const AgentConfig& config);
-
 }  // namespace sgraphs::agent

@@ -16,16 +16,16 @@
 namespace sgraphs::input {
 
 struct SensorFrame {
-  std::size_t index = 0;     // strictly increasing in time order (the source's frame number)
-  double stamp_s = 0.0;      // robot time: seconds since the scenario's start
+  std::size_t index = 0;  // strictly increasing in time order (the source's frame number)
+  double stamp_s = 0.0;   // robot time: seconds since the scenario's start
   Isometry3 T_odom_sensor = Isometry3::Identity();  // odometry pose of the LiDAR (drifting)
 };
 
 class SensorSource {
  public:
   virtual ~SensorSource() = default;
-  virtual std::optional<SensorFrame> next() = 0;           // odometry, in time order; nullopt at end
-  virtual PointCloud scan(const SensorFrame& frame) = 0;   // points in the sensor frame (lazy)
+  virtual std::optional<SensorFrame> next() = 0;          // odometry, in time order; nullopt at end
+  virtual PointCloud scan(const SensorFrame& frame) = 0;  // points in the sensor frame (lazy)
   virtual const std::string& robot() const = 0;
   virtual double duration_s() const = 0;
 };

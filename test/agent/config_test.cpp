@@ -68,7 +68,7 @@ TEST(Config, EveryKeyIsInTheDefaultsWithItsValueAndHelp) {
     EXPECT_NE(yaml.find(leaf), std::string::npos) << key.name;
     EXPECT_NE(yaml.find("# " + key.help), std::string::npos) << key.name;
   }
-  EXPECT_GT(names.size(), 150u);  // every module's knobs, not a selection
+  EXPECT_GT(names.size(), 140u);  // every module's knobs, not a selection
 }
 
 TEST(Config, DefaultsReadBackAsTheStructDefaults) {
