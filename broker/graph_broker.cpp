@@ -189,37 +189,17 @@ void GraphBroker::rebuildIndex() {
   own_index_.build(std::move(keys));
   own_index_dirty_ = false;
 
-  own_twins_.clear();
-  for (auto i = own_.begin(); i != own_.end(); ++i) {
-    for (auto j = std::next(i); j != own_.end(); ++j) {
-      const OwnRoom& a = i->second.room;
-      const OwnRoom& b = j->second.room;
-      if (alike(i->second.descriptor, a.kind, a.size_m, j->second.descriptor, b.kind, b.size_m)) {
-        own_twins_.insert(i->first);
-        own_twins_.insert(j->first);
-      }
-    }
-  }
-}
-
-bool GraphBroker::alike(const ScanContext& a, RoomKind kind_a, const Eigen::Vector2d& size_a,
-                        const ScanContext& b, RoomKind kind_b, const Eigen::Vector2d& size_b) const {
-  return kind_a == kind_b && sizesCompatible(size_a, size_b, config_.max_size_difference_m) &&
-         distance(a, b).distance <= config_.descriptor_threshold;
+  std::vector<RoomLook> looks;
+  for (const auto& [id, e] : own_) looks.push_back({id, &e.descriptor, e.room.kind, e.room.size_m});
+  own_twins_ = twinRooms(looks, config_.max_size_difference_m, config_.descriptor_threshold);
 }
 
 void GraphBroker::updatePeerTwins(Peer& peer) {
-  peer.twins.clear();
-  for (auto i = peer.rooms.begin(); i != peer.rooms.end(); ++i) {
-    for (auto j = std::next(i); j != peer.rooms.end(); ++j) {
-      const PeerRoomDescriptor& a = i->second.descriptor;
-      const PeerRoomDescriptor& b = j->second.descriptor;
-      if (alike(i->second.sc, a.kind, a.size_m, j->second.sc, b.kind, b.size_m)) {
-        peer.twins.insert(i->first);
-        peer.twins.insert(j->first);
-      }
-    }
+  std::vector<RoomLook> looks;
+  for (const auto& [id, r] : peer.rooms) {
+    looks.push_back({id, &r.sc, r.descriptor.kind, r.descriptor.size_m});
   }
+  peer.twins = twinRooms(looks, config_.max_size_difference_m, config_.descriptor_threshold);
   peer.twins_dirty = false;
 }
 

@@ -126,8 +126,6 @@ class GraphBroker {
   void reject(BrokerOutput& out, RejectedCandidate candidate);
   bool dropSample(const std::string& reason);
   void rebuildIndex();
-  bool alike(const ScanContext& a, RoomKind kind_a, const Eigen::Vector2d& size_a,
-             const ScanContext& b, RoomKind kind_b, const Eigen::Vector2d& size_b) const;
   void updatePeerTwins(Peer& peer);
 
   BrokerConfig config_;
