@@ -86,7 +86,13 @@ struct BrokerConfig {
   // under which two yaw hypotheses of one pair, or a new and a published alignment, agree.
   // A room whose descriptor matches another room of the same agent (same kind and size) is a
   // twin; a set with a twin needs min_support_repetitive and no rival at all.
-  ConsistencyConfig consistency;
+  // The rotation is written as the agent's degree keys convert it (deg x (pi / 180)), so that
+  // `broker.consistency.rotation_deg: 3.0` reads back to this very value.
+  ConsistencyConfig consistency = [] {
+    ConsistencyConfig c;
+    c.rotation_rad = 3.0 * (M_PI / 180.0);
+    return c;
+  }();
   // Uniqueness can only be judged against more than one room: before both agents have this
   // many four-wall rooms, nothing is accepted (two robots' first rooms in a corridor of
   // identical rooms match each other perfectly).

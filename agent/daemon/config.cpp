@@ -83,7 +83,7 @@ struct Reader {
   std::string operator()(DegreesField f) const {
     double deg = 0.0;
     if (auto error = readScalar(node, &deg); !error.empty()) return error;
-    *f.rad = deg * M_PI / 180.0;  // as the structs write their defaults: round trips exactly
+    *f.rad = deg * kDegToRad;
     return "";
   }
   std::string operator()(VoxelSearch* f) const {
