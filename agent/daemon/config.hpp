@@ -1,6 +1,7 @@
-// The agent's configuration: one struct per module, nested, with defaults and units.
-// Parsed from YAML in exactly one place (config.cpp): built-in defaults (configs/agent.yaml,
-// compiled in), then the user's file, then `--set key=value` overrides. Tests build it in code.
+// The agent's configuration: one struct per module, nested, with defaults and units. The
+// initialisers are the defaults; config_keys.cpp lists every key (name, field, range, help).
+// Parsed from YAML in exactly one place (config.cpp): the defaults, then the user's file, then
+// `--set key=value` overrides. Tests build it in code.
 #pragma once
 
 #include <cstdint>
@@ -91,7 +92,9 @@ ConfigResult loadConfig(const std::string& file, const std::vector<std::string>&
 ConfigResult loadConfigFromText(const std::vector<std::string>& documents,
                                 const std::vector<std::string>& overrides);
 
-// The compiled-in defaults file (configs/agent.yaml).
-const std::string& defaultConfigText();
+// Every key of `config` as YAML, grouped by section, with its help line as a comment.
+std::string configYaml(const AgentConfig& config);
+// configYaml of the defaults: what `--print-defaults` prints and configs/agent.yaml holds.
+const std::string& defaultsYaml();
 
 }  // namespace sgraphs::agent

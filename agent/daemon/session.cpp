@@ -22,7 +22,7 @@ broker::BrokerConfig brokerConfig(const AgentConfig& config) {
 
 }  // namespace
 
-Session::Session(const AgentConfig& config, Transport& transport, std::unique_ptr<sim::SensorSource> source)
+Session::Session(const AgentConfig& config, Transport& transport, std::unique_ptr<input::SensorSource> source)
     : config_(config),
       transport_(transport),
       source_(std::move(source)),
@@ -44,7 +44,7 @@ double Session::nextStamp() const {
 
 void Session::step() {
   if (!pending_) return;
-  const sim::SensorFrame frame = *pending_;
+  const input::SensorFrame frame = *pending_;
   robot_time_s_ = frame.stamp_s;
   if (sgraph_->addOdometry(frame)) {
     // The per-keyframe step (paper §III-A): the S-Graph takes the scan; rooms that changed

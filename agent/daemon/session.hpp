@@ -15,16 +15,17 @@
 #include "agent/daemon/publisher.hpp"
 #include "agent/daemon/transport.hpp"
 #include "agent/fusion/peer_fusion.hpp"
+#include "agent/input/sensor_source.hpp"
 #include "agent/slam/sgraph.hpp"
 #include "broker/graph_broker.hpp"
-#include "sim/sensor_source.hpp"
 
 namespace sgraphs::agent {
 
 class Session : public Inbox {
  public:
-  // `source` is the input, already open (not null).
-  Session(const AgentConfig& config, Transport& transport, std::unique_ptr<sim::SensorSource> source);
+  // Plays `source` (input.type sim | dataset, made by input::makeSensorSource).
+  Session(const AgentConfig& config, Transport& transport,
+          std::unique_ptr<input::SensorSource> source);
   ~Session() override;
 
   // Robot time of the next odometry frame; +inf once the input has ended.
@@ -67,8 +68,8 @@ class Session : public Inbox {
 
   const AgentConfig& config_;
   Transport& transport_;
-  std::unique_ptr<sim::SensorSource> source_;
-  std::optional<sim::SensorFrame> pending_;
+  std::unique_ptr<input::SensorSource> source_;
+  std::optional<input::SensorFrame> pending_;
   std::unique_ptr<slam::SGraph> sgraph_;
   Publisher publisher_;
   broker::GraphBroker broker_;
