@@ -15,6 +15,8 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace sgraphs::dds {
 
@@ -49,6 +51,22 @@ rtps::GuidPrefix_t serverPrefix(int id) {
   std::istringstream("44.53.00.5f.45.50.52.4f.53.49.4d.41") >> prefix;
   prefix.value[2] = static_cast<rtps::octet>(id);
   return prefix;
+}
+
+// Every IPv4 address of this host with its interface name (getifaddrs).
+std::vector<std::pair<std::string, std::string>> hostInterfaces() {
+  ifaddrs* list = nullptr;
+  if (getifaddrs(&list) != 0) throw std::runtime_error("dds.interfaces: getifaddrs failed");
+  std::vector<std::pair<std::string, std::string>> result;
+  for (ifaddrs* it = list; it != nullptr; it = it->ifa_next) {
+    if (it->ifa_addr == nullptr || it->ifa_addr->sa_family != AF_INET) continue;
+    char text[INET_ADDRSTRLEN];
+    const auto* sin = reinterpret_cast<const sockaddr_in*>(it->ifa_addr);
+    inet_ntop(AF_INET, &sin->sin_addr, text, sizeof(text));
+    result.emplace_back(it->ifa_name, text);
+  }
+  freeifaddrs(list);
+  return result;
 }
 
 fdds::DomainParticipantQos buildQos(const DdsConfig& config, const std::string& name) {
@@ -112,30 +130,25 @@ fdds::DomainParticipantQos buildQos(const DdsConfig& config, const std::string& 
 }  // namespace
 
 std::vector<std::string> resolveInterfaces(const std::vector<std::string>& interfaces) {
+  const auto host = hostInterfaces();
   std::vector<std::string> addresses;
   for (const auto& entry : interfaces) {
     in_addr parsed{};
-    if (inet_pton(AF_INET, entry.c_str(), &parsed) == 1) {
-      addresses.push_back(entry);
-      continue;
-    }
-    ifaddrs* list = nullptr;
-    if (getifaddrs(&list) != 0) throw std::runtime_error("dds.interfaces: getifaddrs failed");
+    const bool is_address = inet_pton(AF_INET, entry.c_str(), &parsed) == 1;
     bool found = false;
-    for (ifaddrs* it = list; it != nullptr; it = it->ifa_next) {
-      if (it->ifa_addr == nullptr || it->ifa_addr->sa_family != AF_INET) continue;
-      if (entry != it->ifa_name) continue;
-      char text[INET_ADDRSTRLEN];
-      const auto* sin = reinterpret_cast<const sockaddr_in*>(it->ifa_addr);
-      inet_ntop(AF_INET, &sin->sin_addr, text, sizeof(text));
-      addresses.emplace_back(text);
+    for (const auto& [name, address] : host) {
+      if (entry != (is_address ? address : name)) continue;
+      addresses.push_back(address);
       found = true;
+      if (is_address) break;
     }
-    freeifaddrs(list);
-    if (!found) {
-      throw std::runtime_error("dds.interfaces: '" + entry +
-                               "' is neither an IPv4 address nor an interface with one");
-    }
+    if (found) continue;
+    // Fast DDS would log a transport error for an address that is not ours and run on with
+    // no usable UDP transport, so neither kind of entry is passed on unchecked.
+    throw std::runtime_error(
+        "dds.interfaces: '" + entry +
+        (is_address ? "' is not an address of any interface of this host"
+                    : "' is neither an IPv4 address nor an interface with one"));
   }
   if (addresses.empty()) throw std::runtime_error("dds.interfaces: empty");
   return addresses;

@@ -46,7 +46,8 @@ class Participant {
 };
 
 // The IPv4 addresses DDS may use: each entry of `interfaces` is an address or an interface
-// name, resolved with getifaddrs. Throws naming an entry that resolves to nothing.
+// name, checked against (and names resolved with) getifaddrs. Throws naming an entry that is
+// not one of this host's IPv4 addresses or interfaces.
 std::vector<std::string> resolveInterfaces(const std::vector<std::string>& interfaces);
 
 }  // namespace sgraphs::dds

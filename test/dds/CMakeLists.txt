@@ -1,5 +1,5 @@
 if(TARGET sgraphs_agent_daemon)
-  sgraphs_add_test(dds_tests SOURCES validation_test.cpp traffic_test.cpp
+  sgraphs_add_test(dds_tests SOURCES validation_test.cpp traffic_test.cpp interfaces_test.cpp
                    LIBS sgraphs_agent_daemon LABELS unit)
 endif()
 # bench/ is configured after test/, so the baseline source is compiled in directly.

@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Pass criteria of a deployed construction_site run (compose and namespace tests).
+
+    check_run.py EVAL_BIN WORLD_YAML OUT_DIR ROBOT...
+
+Runs sgraphs-eval on OUT_DIR/<robot> for every robot, then checks each report.json: every
+other robot aligned within 5 cm and 0.5 deg of ground truth, and every ground-truth room in
+the robot's map (own or imported). Prints one line per robot; exit 1 if any check fails.
+"""
+import json
+import subprocess
+import sys
+
+MAX_ERROR_M = 0.05
+MAX_ERROR_DEG = 0.5
+
+
+def main():
+    eval_bin, world, out, robots = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+    failures = []
+    for robot in robots:
+        run = f"{out}/{robot}"
+        result = subprocess.run([eval_bin, "--world", world, "--robot", robot, "--run", run],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if result.returncode != 0:
+            failures.append(f"{robot}: sgraphs-eval failed ({result.stderr.strip()[-200:]})")
+            continue
+        report = json.load(open(f"{run}/report.json"))
+        errors_m = report.get("alignment_error_m", {})
+        errors_deg = report.get("alignment_error_deg", {})
+        figures = []
+        for peer in robots:
+            if peer == robot:
+                continue
+            if peer not in errors_m:
+                failures.append(f"{robot}: never aligned with {peer}")
+                continue
+            figures.append(f"{peer} {errors_m[peer]:.3f} m {errors_deg[peer]:.3f} deg")
+            if errors_m[peer] > MAX_ERROR_M or errors_deg[peer] > MAX_ERROR_DEG:
+                failures.append(f"{robot} -> {peer}: alignment error {errors_m[peer]:.3f} m "
+                                f"{errors_deg[peer]:.3f} deg (limits {MAX_ERROR_M} m, {MAX_ERROR_DEG} deg)")
+        rooms, rooms_gt = report.get("rooms_in_map", 0), report.get("rooms_gt", -1)
+        if rooms_gt <= 0 or rooms != rooms_gt:
+            failures.append(f"{robot}: {rooms} of {rooms_gt} ground-truth rooms in the map")
+        print(f"  {robot}: rooms {rooms}/{rooms_gt}, alignment {', '.join(figures) or 'none'}")
+    for failure in failures:
+        print(f"FAIL {failure}", file=sys.stderr)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
