@@ -3,16 +3,20 @@
 
     check_run.py EVAL_BIN WORLD_YAML OUT_DIR ROBOT...
 
-Runs sgraphs-eval on OUT_DIR/<robot> for every robot, then checks each report.json: every
-other robot aligned within 5 cm and 0.5 deg of ground truth, and every ground-truth room in
-the robot's map (own or imported). Prints one line per robot; exit 1 if any check fails.
+Runs sgraphs-eval on OUT_DIR/<robot> for every robot and the demo's report
+(scripts/demo_report.py: OUT_DIR/report.json, alignments against ground truth), then checks
+each robot: every other robot aligned within 5 cm and 0.5 deg of ground truth, and every
+ground-truth room in its map (own or imported). Exit 1 if any check fails.
 """
 import json
+import os
 import subprocess
 import sys
 
 MAX_ERROR_M = 0.05
 MAX_ERROR_DEG = 0.5
+DEMO_REPORT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
+                           "demo_report.py")
 
 
 def main():
@@ -24,8 +28,12 @@ def main():
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if result.returncode != 0:
             failures.append(f"{robot}: sgraphs-eval failed ({result.stderr.strip()[-200:]})")
-            continue
-        report = json.load(open(f"{run}/report.json"))
+    if failures:
+        return fail(failures)
+    subprocess.run([sys.executable, DEMO_REPORT, world, out], check=True)
+    agents = json.load(open(f"{out}/report.json"))["agents"]
+    for robot in robots:
+        report = agents.get(robot, {})
         errors_m = report.get("alignment_error_m", {})
         errors_deg = report.get("alignment_error_deg", {})
         figures = []
@@ -42,10 +50,14 @@ def main():
         rooms, rooms_gt = report.get("rooms_in_map", 0), report.get("rooms_gt", -1)
         if rooms_gt <= 0 or rooms != rooms_gt:
             failures.append(f"{robot}: {rooms} of {rooms_gt} ground-truth rooms in the map")
-        print(f"  {robot}: rooms {rooms}/{rooms_gt}, alignment {', '.join(figures) or 'none'}")
+        print(f"check: {robot}: rooms {rooms}/{rooms_gt}, alignment {', '.join(figures) or 'none'}")
+    return fail(failures) if failures else 0
+
+
+def fail(failures):
     for failure in failures:
         print(f"FAIL {failure}", file=sys.stderr)
-    return 1 if failures else 0
+    return 1
 
 
 if __name__ == "__main__":
