@@ -6,18 +6,20 @@
 #   multicast  Fast DDS multicast discovery
 #   peers      multicast off, each robot lists the other as its initial peer
 #   discovery  multicast off, a Discovery Server (`fastdds discovery`) in a third namespace
-#   test/netns/construction_site.sh MODE [--domain D] [--out DIR] [--set key=value]...
+#   test/netns/construction_site.sh MODE [--domain D] [--out DIR] [--loss PCT] [--set key=value]...
+# --loss drops PCT % of the UDP packets in and out of each host (scripts/netns loss).
 # The namespaces and everything started in them are removed on exit, pass or fail.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin="${SGRAPHS_BIN_DIR:-$root/build/bin}"
 mode=${1:?MODE: multicast, peers or discovery}; shift
-domain=181 out="" rate=8
+domain=181 out="" rate=8 loss=0
 extra=()
 while (($#)); do
   case "$1" in
     --domain) domain=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
+    --loss) loss=$2; shift 2 ;;
     --set) extra+=(--set "$2"); shift 2 ;;
     *) echo "netns test: unknown option $1" >&2; exit 2 ;;
   esac
@@ -31,10 +33,12 @@ rm -rf "$out" && mkdir -p "$out"
 
 export NETNS_PREFIX="sgt-$$"
 netns="$root/scripts/netns"
+"$netns" gc
 trap '"$netns" down' EXIT
 hosts=2
 [ "$mode" = discovery ] && hosts=3
 "$netns" up "$hosts" >"$out/hosts.txt"
+((loss == 0)) || "$netns" loss "$loss"
 a=$("$netns" addr 1) b=$("$netns" addr 2)
 
 "$bin/sgraphs-sim" export --scenario construction_site --seed 1 --no-scans --out "$out/world" >/dev/null
