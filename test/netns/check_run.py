@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Pass criteria of a deployed construction_site run (compose and namespace tests).
 
     check_run.py EVAL_BIN WORLD_YAML OUT_DIR ROBOT...

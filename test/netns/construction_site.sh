@@ -13,7 +13,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin="${SGRAPHS_BIN_DIR:-$root/build/bin}"
 mode=${1:?MODE: multicast, peers or discovery}; shift
-domain=181 out="" rate=8 loss=0
+domain=181 out="" rate=4 loss=0
 extra=()
 while (($#)); do
   case "$1" in
@@ -42,9 +42,9 @@ hosts=2
 a=$("$netns" addr 1) b=$("$netns" addr 2)
 
 "$bin/sgraphs-sim" export --scenario construction_site --seed 1 --no-scans --out "$out/world" >/dev/null
-start=$(python3 -c 'import time; print(f"{time.time() + 3.0:.3f}")')
+start=$(/usr/bin/python3 -c 'import time; print(f"{time.time() + 3.0:.3f}")')
 # The fleet file: one robot per namespace, the discovery mode's server in the third.
-python3 - "$out/fleet.yaml" "$mode" "$NETNS_PREFIX" "$a" "$b" "$("$netns" addr 3)" <<PY
+/usr/bin/python3 - "$out/fleet.yaml" "$mode" "$NETNS_PREFIX" "$a" "$b" "$("$netns" addr 3)" <<PY
 import sys, yaml
 path, mode, prefix, a, b, server = sys.argv[1:]
 fleet = {"set": ["input.type=sim", "input.scenario=construction_site", "input.seed=1",
@@ -67,6 +67,6 @@ t0=$(date +%s)
 timeout 600 "$root/scripts/launch_lan" "$out/fleet.yaml" --log-dir "$out/logs" "${extra[@]}" ||
   fail "an agent failed or the run timed out (logs: $out/logs, $out/<robot>/agent.log)"
 echo "netns test ($mode): agents done in $(($(date +%s) - t0)) s"
-python3 "$root/test/netns/check_run.py" "$bin/sgraphs-eval" "$out/world/world.yaml" "$out" a b ||
+/usr/bin/python3 "$root/test/netns/check_run.py" "$bin/sgraphs-eval" "$out/world/world.yaml" "$out" a b ||
   fail "pass criteria not met"
 echo "netns test ($mode): PASS"
