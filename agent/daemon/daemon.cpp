@@ -45,7 +45,7 @@ Daemon::Daemon(AgentConfig config)
     throw std::runtime_error("output.dir: cannot create '" + config_.output.dir + "': " +
                              error.message());
   }
-  transport_ = std::make_unique<Transport>(config_.dds, config_.limits, config_.agent.name, queue_);
+  transport_ = std::make_unique<Transport>(config_.dds, config_.security, config_.limits, config_.agent.name, queue_);
   if (config_.input.type != "none") {
     try {
       session_ = std::make_unique<Session>(config_, *transport_);
@@ -292,6 +292,8 @@ void Daemon::writeOutputs() const {
   }
   stats["rejected"] = transport_->rejected().snapshot();
   stats["rejected_total"] = transport_->rejected().total();
+  stats["security"] = {{"enabled", config_.security.enabled},
+                       {"refused_participants", transport_->refusedParticipants()}};
   const fs::path dir(config_.output.dir);
   writeAtomically(dir / "stats.json", stats.dump(1));
   if (!session_) writeAtomically(dir / "received.json", recording_.toJson());
