@@ -7,7 +7,7 @@
 #   peers      multicast off, each robot lists the other as its initial peer
 #   discovery  multicast off, a Discovery Server (`fastdds discovery`) in a third namespace
 #   test/netns/construction_site.sh MODE [--domain D] [--out DIR] [--loss PCT] [--set key=value]...
-# --loss drops PCT % of the UDP packets in and out of each host (scripts/netns loss).
+# --loss drops PCT % of the UDP packets that reach each host (scripts/netns loss).
 # The namespaces and everything started in them are removed on exit, pass or fail.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
