@@ -1,7 +1,7 @@
 # A fleet for scripts/launch_lan: one agent per robot, each on its own host (ssh), DDS on the
 # robot's LAN interface. Each host needs the project installed (sgraphs-agent on its PATH, or
 # `agent:` naming it) and its data in input.path.
-#   scripts/launch_lan configs/examples/lan_fleet.yaml [--set key=value]...
+#   scripts/launch_lan configs/fleets/lan_fleet.yaml [--set key=value]...
 set:                                   # for every robot ({name}: the robot's name)
   - dds.domain_id=23
   - dds.shared_memory=false
