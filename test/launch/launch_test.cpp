@@ -161,11 +161,13 @@ TEST_F(LaunchTest, AFleetSharesOneClockAndReportsEachExitCode) {
   std::string error;
   ASSERT_TRUE(fleet.start(error)) << error;
   ASSERT_TRUE(started(c.out / "a"));
+  ASSERT_TRUE(started(c.out / "b"));
   const auto a_args = lines(c.out / "a" / "args.txt");
   const auto b_args = lines(c.out / "b" / "args.txt");
   auto clock = [](const std::vector<std::string>& args) {
-    return *std::find_if(args.begin(), args.end(),
-                         [](const std::string& s) { return s.rfind("input.start_unix_s=", 0) == 0; });
+    const auto it = std::find_if(args.begin(), args.end(),
+                                 [](const std::string& s) { return s.rfind("input.start_unix_s=", 0) == 0; });
+    return it == args.end() ? std::string("no input.start_unix_s") : *it;
   };
   EXPECT_EQ(clock(a_args), clock(b_args));
   char expected[64];
