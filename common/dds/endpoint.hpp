@@ -19,6 +19,7 @@
 
 #include "common/dds/participant.hpp"
 #include "common/dds/qos.hpp"
+#include "common/dds/sample_type.hpp"
 #include "common/dds/traffic.hpp"
 
 namespace sgraphs::dds {
@@ -29,7 +30,8 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
   Writer(Participant& participant, const std::string& topic_name, TopicKind kind,
          TrafficCounters& counters)
       : participant_(participant), traffic_(counters.topic(topic_name)) {
-    auto* topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    auto* topic = participant.topic(
+        topic_name, eprosima::fastdds::dds::TypeSupport(new SampleType<PubSubType>()));
     writer_ = participant.publisher()->create_datawriter(topic, writerQos(kind, participant.config()),
                                                          this);
     if (writer_ == nullptr) throw std::runtime_error("cannot create DDS writer on " + topic_name);
@@ -87,7 +89,8 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
         traffic_(counters.topic(topic_name)),
         on_sample_(std::move(on_sample)),
         on_liveliness_(std::move(on_liveliness)) {
-    auto* topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    auto* topic = participant.topic(
+        topic_name, eprosima::fastdds::dds::TypeSupport(new SampleType<PubSubType>()));
     reader_ = participant.subscriber()->create_datareader(
         topic, readerQos(kind, participant.config()), this);
     if (reader_ == nullptr) throw std::runtime_error("cannot create DDS reader on " + topic_name);
