@@ -34,6 +34,7 @@ class Parser {
                  const std::set<std::string>& allowed) const {
     if (!node.IsMap()) fail(where, "expected a mapping");
     for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) fail(where, "a key must be a plain name");
       const auto key = kv.first.as<std::string>();
       if (!allowed.count(key)) fail(where, "unknown key '" + key + "'");
     }

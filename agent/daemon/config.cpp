@@ -153,6 +153,7 @@ std::string apply(const YAML::Node& node, const std::string& prefix,
                   std::map<std::string, Setter>& table, const std::string& origin) {
   if (node.IsMap()) {
     for (const auto& item : node) {
+      if (!item.first.IsScalar()) return origin + ": a key must be a plain name";
       const std::string key = prefix.empty() ? item.first.as<std::string>()
                                              : prefix + "." + item.first.as<std::string>();
       if (auto error = apply(item.second, key, table, origin); !error.empty()) return error;

@@ -2,3 +2,7 @@ if(TARGET sgraphs_agent_daemon)
   sgraphs_add_test(agent_daemon_tests SOURCES config_test.cpp peer_table_test.cpp alignment_graph_test.cpp
                    LIBS sgraphs_agent_daemon LABELS unit)
 endif()
+if(TARGET sgraphs_agent_config)
+  sgraphs_add_test(config_fuzz_regression_tests SOURCES config_fuzz_regression_test.cpp
+                   LIBS sgraphs_agent_config LABELS unit)
+endif()
