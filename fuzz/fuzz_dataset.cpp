@@ -16,7 +16,9 @@
 namespace {
 
 const std::string& scratchPath() {
-  static const std::string path = "/tmp/sgraphs_fuzz_dataset." + std::to_string(getpid());
+  // /dev/shm when there is one: the file is rewritten for every input.
+  static const std::string dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+  static const std::string path = dir + "/sgraphs_fuzz_dataset." + std::to_string(getpid());
   return path;
 }
 

@@ -11,3 +11,5 @@ endif()
 if(TARGET sgraphs_sim_octree)
   sgraphs_add_test(sim_octree_test SOURCES octree_world_test.cpp LIBS sgraphs_sim_octree LABELS unit)
 endif()
+sgraphs_add_test(sim_fuzz_regression_test SOURCES scenario_fuzz_regression_test.cpp LIBS sgraphs_sim
+                 LABELS unit)
