@@ -5,12 +5,14 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SGRAPHS_BUILD_FUZZERS needs clang (scripts/fuzz sets it up)")
 endif()
 
-# The agent's config parser and wire conversions live in libraries that also pull the S-Graph
-# (Ceres); their sources without those dependencies keep the fuzz build small. Neither
-# config.cpp nor wire.cpp calls into agent/slam: they only use its plain structs.
-add_library(sgraphs_fuzz_agent_config STATIC
-  ${PROJECT_SOURCE_DIR}/agent/daemon/config.cpp
-  ${PROJECT_BINARY_DIR}/agent/daemon/default_config.cpp)
+# The agent's config parser and wire conversions live in libraries that also link the S-Graph
+# (Ceres); their sources without that dependency keep the fuzz build small. Neither the config
+# sources nor wire.cpp call into agent/slam: they only use its plain structs. The config
+# library's own source list is reused, so that its files can change without an edit here.
+get_target_property(config_sources sgraphs_agent_config SOURCES)
+get_target_property(config_dir sgraphs_agent_config SOURCE_DIR)
+list(TRANSFORM config_sources PREPEND ${config_dir}/ REGEX "^[^/]")
+add_library(sgraphs_fuzz_agent_config STATIC ${config_sources})
 target_include_directories(sgraphs_fuzz_agent_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sgraphs_fuzz_agent_config PUBLIC sgraphs_dds sgraphs_common yaml-cpp)
 
