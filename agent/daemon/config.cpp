@@ -184,6 +184,7 @@ std::string apply(const YAML::Node& node, const std::string& prefix, const KeyIn
                   const std::string& origin) {
   if (node.IsMap()) {
     for (const auto& item : node) {
+      if (!item.first.IsScalar()) return origin + ": a key must be a plain name";
       const std::string name = item.first.as<std::string>();
       const std::string key = prefix.empty() ? name : prefix + "." + name;
       if (auto error = apply(item.second, key, index, origin); !error.empty()) return error;
