@@ -3,34 +3,26 @@
 
     check_run.py EVAL_BIN WORLD_YAML OUT_DIR ROBOT...
 
-Runs sgraphs-eval on OUT_DIR/<robot> for every robot and the demo's report
-(scripts/demo_report.py: OUT_DIR/report.json, alignments against ground truth), then checks
+Runs the fleet evaluation (sgraphs-eval --fleet: OUT_DIR/<robot>/report.json and
+OUT_DIR/report.json, alignments against ground truth), then checks
 each robot: every other robot aligned within 5 cm and 0.5 deg of ground truth, and every
 ground-truth room in its map (own or imported). Exit 1 if any check fails.
 """
 import json
-import os
 import subprocess
 import sys
 
 MAX_ERROR_M = 0.05
 MAX_ERROR_DEG = 0.5
-DEMO_REPORT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
-                           "demo_report.py")
 
 
 def main():
     eval_bin, world, out, robots = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
     failures = []
-    for robot in robots:
-        run = f"{out}/{robot}"
-        result = subprocess.run([eval_bin, "--world", world, "--robot", robot, "--run", run],
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        if result.returncode != 0:
-            failures.append(f"{robot}: sgraphs-eval failed ({result.stderr.strip()[-200:]})")
-    if failures:
-        return fail(failures)
-    subprocess.run([sys.executable, DEMO_REPORT, world, out], check=True)
+    result = subprocess.run([eval_bin, "--world", world, "--fleet", out],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if result.returncode != 0:
+        return fail([f"sgraphs-eval --fleet failed ({result.stderr.strip()[-200:]})"])
     agents = json.load(open(f"{out}/report.json"))["agents"]
     for robot in robots:
         report = agents.get(robot, {})
