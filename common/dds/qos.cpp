@@ -58,7 +58,7 @@ fdds::DataReaderQos readerQos(TopicKind kind, const DdsConfig& config) {
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   if (!config.user_multicast.empty()) {
     // Every reader of the group on the domain's user multicast port: a writer then sends each
-    // sample once for all of them instead of once per reader (issue 7, docs/BANDWIDTH.md).
+    // sample once for all of them instead of once per reader (docs/BANDWIDTH.md).
     eprosima::fastrtps::rtps::Locator_t group;
     eprosima::fastrtps::rtps::IPLocator::setIPv4(group, config.user_multicast);
     group.port = static_cast<uint32_t>(7401 + 250 * config.domain_id);

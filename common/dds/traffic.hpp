@@ -1,5 +1,5 @@
 // Bytes and samples per topic, in and out. Counted where samples are written and taken, so that
-// what an agent reports can be compared with a packet capture (issue 7).
+// what an agent reports can be compared with a packet capture.
 #pragma once
 
 #include <atomic>

@@ -1,4 +1,4 @@
-// The baselines of issue 7 on hand-made keyframes: sizes follow the stated point format and
+// The bandwidth baselines on hand-made keyframes: sizes follow the stated point format and
 // message header, descriptors go to every peer, candidate clouds once per keyframe and peer.
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@ if(TARGET sgraphs-agent)
   add_dependencies(bandwidth_integration_tests sgraphs-agent)
 endif()
 
-# Whole scenarios through scripts/demo (no setup, replay 8x): issue 6's figures from
+# Whole scenarios through scripts/demo (no setup, replay 8x): the multi-robot figures from
 # report.json. Each run takes well under a minute of wall time on 2 cores.
 if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim AND TARGET sgraphs-launch)
   add_executable(demo_integration_tests demo_test.cpp)

@@ -1,4 +1,4 @@
-// dds.user_multicast (issue 7): with the readers on a multicast group, three agents still get
+// dds.user_multicast: with the readers on a multicast group, three agents still get
 // every synthetic sample of the others, and a writer's counters charge each sample once for
 // both readers (unicast: once per reader). UDP only, loopback, DDS domain 105.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 6 acceptance: whole scenarios with one agent process per robot over DDS (loopback, own
+// Whole scenarios with one agent process per robot over DDS (loopback, own
 // domain), accelerated replay on a shared clock, judged from the demo's report.json.
 #include <gtest/gtest.h>
 
@@ -50,7 +50,7 @@ TEST(Demo, TwoRobotsAlignAndCompleteTheMapFasterThanOne) {
   const std::string base = std::filesystem::temp_directory_path() / "sgraphs-demo-test";
   const Json two = runScenario("construction_site", 81, base + "-two");
   ASSERT_TRUE(two.contains("agents"));
-  expectAlignmentsRight(two, 0.05, 0.05);  // issue 6: 5 cm and 1 deg
+  expectAlignmentsRight(two, 0.05, 0.05);  // 5 cm and 1 deg
   double two_complete = 0.0;
   for (const auto& [name, agent] : two["agents"].items()) {
     const std::string peer = name == "a" ? "b" : "a";

@@ -1,5 +1,5 @@
 // VGICP on two real LiDAR scans with a ground-truth relative pose (../shared/data/lidar_pair),
-// the acceptance test of issue 5: from identity and from guesses perturbed by up to 0.5 m and
+// the acceptance test: from identity and from guesses perturbed by up to 0.5 m and
 // 10 degrees, forward (source onto target) and inverse (target onto source, against the
 // inverse truth), within 5 cm and 1 degree.
 #include "common/registration/vgicp.hpp"

@@ -1,4 +1,4 @@
-// End to end on construction_site (issue 4's "done when"): each robot alone, three seeds.
+// End to end on construction_site: each robot alone, three seeds.
 // S-Graph ATE <= 0.5 x odometry ATE; every room the robot walked through detected
 // (recall >= 0.9), no phantom rooms (precision >= 0.95), centre error <= 0.15 m.
 #include <gtest/gtest.h>

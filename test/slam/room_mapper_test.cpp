@@ -1,4 +1,4 @@
-// RoomMapper persistence (issue 6): a room confirmed by min_updates_to_keep updates stays in
+// RoomMapper persistence: a room confirmed by min_updates_to_keep updates stays in
 // the map when later updates miss it, unless a detected room takes its place; rooms seen
 // fewer times disappear; ids stay stable.
 #include "agent/slam/room_mapper.hpp"
