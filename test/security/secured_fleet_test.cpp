@@ -87,7 +87,7 @@ struct Probe {
   dds::Reader<msg::PlaneVertex, msg::PlaneVertexPubSubType> planes;
 };
 
-// What build/bin/cyclone_probe read in `seconds` (Cyclone DDS on loopback only); nullopt when
+// What build/bin/cyclone_probe read of agent a's vertices in `seconds` (Cyclone DDS on loopback only); nullopt when
 // it was not built (no cyclonedds-dev).
 std::optional<nlohmann::json> cycloneProbe(int domain, int seconds) {
   const fs::path probe = fs::path(SGRAPHS_BIN_DIR) / "cyclone_probe";
@@ -96,7 +96,7 @@ std::optional<nlohmann::json> cycloneProbe(int domain, int seconds) {
   const std::string uri = "<CycloneDDS><Domain><General><Interfaces><NetworkInterface address=\"127.0.0.1\" "
                           "multicast=\"true\"/></Interfaces></General></Domain></CycloneDDS>";
   const std::string command = "CYCLONEDDS_URI='" + uri + "' " + probe.string() + " " + std::to_string(domain) + " " +
-                              std::to_string(seconds) + " > " + out.string();
+                              std::to_string(seconds) + " a > " + out.string();
   if (std::system(command.c_str()) != 0) return nlohmann::json::object();
   std::ifstream in(out);
   auto result = nlohmann::json::parse(in, nullptr, false);
