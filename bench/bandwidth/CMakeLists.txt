@@ -1,4 +1,4 @@
-# sgraphs-baseline: what raw map sharing and descriptor-based systems would send (issue 7).
+# sgraphs-baseline: what raw map sharing and descriptor-based systems would send.
 if(NOT TARGET sgraphs_sim OR NOT TARGET sgraphs_descriptor OR NOT TARGET sgraphs_dds)
   return()
 endif()

@@ -1,4 +1,4 @@
-// What the usual ways of sharing maps would send on the same keyframes (issue 7):
+// What the usual ways of sharing maps would send on the same keyframes:
 //  (1) raw map sharing: every keyframe cloud to every peer;
 //  (2) descriptor-based (Swarm-SLAM / DCL-SLAM style): a Scan Context per keyframe to every
 //      peer, plus the keyframe cloud at a coarse voxel size for each candidate match (a pair of

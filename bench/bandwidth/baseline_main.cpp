@@ -1,4 +1,4 @@
-// sgraphs-baseline: the bandwidth baselines of issue 7 on the keyframes of a finished run.
+// sgraphs-baseline: the bandwidth baselines on the keyframes of a finished run.
 // Regenerates each agent's keyframe scans from scenario/seed/robot at the stamps of its
 // trajectory.tum (the simulator is deterministic) and writes what raw map sharing and a
 // descriptor-based system would have sent (see baseline.hpp; docs/BANDWIDTH.md).
@@ -94,7 +94,7 @@ nlohmann::json seriesJson(const bandwidth::Series& s, std::size_t max_points = 4
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Bandwidth baselines on the keyframes of a run (issue 7)"};
+  CLI::App app{"Bandwidth baselines on the keyframes of a run"};
   std::string scenario, run, out_path;
   std::uint64_t seed = 1;
   std::vector<std::string> robots;

@@ -1,5 +1,5 @@
 // The project's VGICP against PCL's GeneralizedIterativeClosestPoint on the real LiDAR pair
-// (../shared/data/lidar_pair), issue 5's "done when": same downsampling (centroid voxels,
+// (../shared/data/lidar_pair) with the same downsampling (centroid voxels,
 // 0.25 m), same initial guess (identity), one thread each; then VGICP on 2 threads.
 // VGICP runs coarse to fine (1.0 m then 0.25 m voxels, the RegistrationSettings defaults).
 //

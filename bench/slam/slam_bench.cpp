@@ -1,4 +1,4 @@
-// Local S-Graph benchmarks (issue 4): time per keyframe of each stage and the real-time factor
+// Local S-Graph benchmarks: time per keyframe of each stage and the real-time factor
 // of the whole pipeline on construction_site (one core: synchronous backend), and the back
 // end's optimisation time at 100, 500 and 1000 keyframes on a synthetic graph.
 //
