@@ -99,6 +99,13 @@ double wrapAngle(double angle) {
   return angle - M_PI;
 }
 
+Isometry3 orthonormalised(const Isometry3& T) {
+  Isometry3 out = Isometry3::Identity();
+  out.linear() = Eigen::Quaterniond(T.linear()).normalized().toRotationMatrix();
+  out.translation() = T.translation();
+  return out;
+}
+
 double rotationAngle(const Matrix3& R) {
   const double c = std::clamp((R.trace() - 1.0) * 0.5, -1.0, 1.0);
   return std::acos(c);

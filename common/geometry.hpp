@@ -41,6 +41,11 @@ Vector6 logSE3(const Isometry3& T);
 // Adjoint of T in (rho, phi) order: T expSE3(xi) T^-1 = expSE3(Ad_T xi).
 Matrix6 adjointSE3(const Isometry3& T);
 
+// T with its rotation projected back onto SO(3). Composing poses with inverse() (which
+// transposes) lets rounding grow when the result is composed again; poses that are corrected
+// repeatedly are kept rigid with this.
+Isometry3 orthonormalised(const Isometry3& T);
+
 // Planar helpers for gravity-aligned frames.
 Isometry3 makePose(double x, double y, double z, double yaw);
 double yawOf(const Isometry3& T);

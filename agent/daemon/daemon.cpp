@@ -70,15 +70,19 @@ double Daemon::replayClock() const {
   return (unix_now - clock_start_unix_s_) * config_.input.rate;
 }
 
-// Plays every frame that is due on the replay clock; as fast as possible, one frame per call so
-// that DDS events are handled in between.
+// Plays the frames that are due on the replay clock (as fast as possible: one frame). A turn
+// plays for at most kInputSliceS of wall time, so that DDS events and broker rounds are handled
+// in between even when the agent has fallen behind the clock; it catches up over later turns.
 void Daemon::playInput() {
   if (!session_ || input_ended_s_ >= 0.0) return;
+  constexpr double kInputSliceS = 0.05;
   if (config_.input.rate <= 0.0) {
     session_->step();
   } else {
     const double now = replayClock();
-    while (!session_->ended() && session_->nextStamp() <= now) session_->step();
+    const double slice_end = uptime() + kInputSliceS;
+    while (!session_->ended() && session_->nextStamp() <= now && uptime() < slice_end)
+      session_->step();
   }
   if (session_->ended()) {
     session_->finish();
@@ -119,9 +123,11 @@ void Daemon::run(const std::atomic<bool>& stop) {
       spdlog::info("input ended {:.1f} s ago (agent.linger_s): stopping", config_.agent.linger_s);
       break;
     }
-    // Wait for events until the next thing is due; while replaying as fast as possible, only
-    // drain what is queued.
-    const bool busy = session_ && input_ended_s_ < 0.0 && config_.input.rate <= 0.0;
+    // Wait for events until the next thing is due; while replaying as fast as possible or
+    // behind the replay clock, only drain what is queued.
+    const bool busy = session_ && input_ended_s_ < 0.0 &&
+                      (config_.input.rate <= 0.0 ||
+                       (!session_->ended() && session_->nextStamp() <= replayClock()));
     auto timeout = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::min(next_tick, next_stats) - std::chrono::steady_clock::now());
     timeout = std::clamp(timeout, std::chrono::milliseconds(1), std::chrono::milliseconds(busy ? 1 : 20));

@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -38,6 +39,13 @@ OdometryFactor::Matrix6 odometrySqrtInformation(const Isometry3& T_a_b,
   return S;
 }
 
+bool finite(const Blocks& b) {
+  auto all = [](const auto& blocks) {
+    return std::all_of(blocks.begin(), blocks.end(), [](const auto& x) { return x.allFinite(); });
+  };
+  return all(b.q) && all(b.t) && all(b.plane) && all(b.room);
+}
+
 }  // namespace
 
 BackendResult optimiseGraph(const BackendGraph& graph, const BackendConfig& config, bool full) {
@@ -69,6 +77,7 @@ BackendResult optimiseGraph(const BackendGraph& graph, const BackendConfig& conf
     b.plane[i] << graph.planes_map[i].n.normalized(), graph.planes_map[i].d;
   b.room.resize(graph.rooms.size());
   for (size_t i = 0; i < graph.rooms.size(); ++i) b.room[i] = graph.rooms[i].centre_map;
+  if (!finite(b)) return result;  // not usable: Ceres must never see a NaN
 
   ceres::Problem::Options problem_options;
   problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -156,7 +165,7 @@ BackendResult optimiseGraph(const BackendGraph& graph, const BackendConfig& conf
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 
-  result.usable = summary.IsSolutionUsable();
+  result.usable = summary.IsSolutionUsable() && finite(b);
   result.iterations = static_cast<int>(summary.iterations.size());
   result.initial_cost = summary.initial_cost;
   result.final_cost = summary.final_cost;
@@ -228,6 +237,8 @@ void Backend::run() {
     running_job_ = true;
     lock.unlock();
     BackendResult result = optimiseGraph(graph, config_, full);  // no lock while solving
+    if (config_.min_job_s > result.solve_time_s)
+      std::this_thread::sleep_for(std::chrono::duration<double>(config_.min_job_s - result.solve_time_s));
     lock.lock();
     result_ = std::move(result);
     running_job_ = false;

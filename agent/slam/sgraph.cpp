@@ -70,7 +70,7 @@ Keyframe& SGraph::createKeyframe(double stamp_s, const Isometry3& T_odom_sensor,
     // Predict from the latest estimate and the odometry increment.
     const Keyframe& last = keyframes_.back();
     keyframe.T_map_keyframe =
-        last.T_map_keyframe * (last.T_odom_keyframe.inverse() * T_odom_sensor);
+        orthonormalised(last.T_map_keyframe * (last.T_odom_keyframe.inverse() * T_odom_sensor));
   }
   keyframe.points_keyframe = std::make_shared<const PointCloud>(std::move(points_keyframe));
   keyframes_.push_back(std::move(keyframe));
@@ -177,11 +177,17 @@ BackendGraph SGraph::makeBackendGraph() const {
 void SGraph::applyOptimisation(const BackendResult& result) {
   if (!result.usable) return;
   const size_t n = result.T_map_keyframe.size();
-  // Keyframes added while the worker ran move with the last optimised one.
-  const Isometry3 correction = result.T_map_keyframe[n - 1] * keyframes_[n - 1].T_map_keyframe.inverse();
+  // Keyframes added while the worker ran move with the last optimised one, and so do the planes
+  // first seen from them (placed from the predicted poses). The correction and the moved poses
+  // are kept rigid: a keyframe added during one job is the reference of the next job's
+  // correction, so any scale in it would compound from job to job.
+  const Isometry3 correction =
+      orthonormalised(result.T_map_keyframe[n - 1] * keyframes_[n - 1].T_map_keyframe.inverse());
   for (size_t k = 0; k < keyframes_.size(); ++k)
-    keyframes_[k].T_map_keyframe =
-        k < n ? result.T_map_keyframe[k] : correction * keyframes_[k].T_map_keyframe;
+    keyframes_[k].T_map_keyframe = k < n ? result.T_map_keyframe[k]
+                                         : orthonormalised(correction * keyframes_[k].T_map_keyframe);
+  for (size_t i = result.planes_map.size(); i < planes_.size(); ++i)
+    planes_[i].plane_map = transformPlane(correction, planes_[i].plane_map);
   for (size_t i = 0; i < result.planes_map.size() && i < planes_.size(); ++i) {
     if ((planes_[i].plane_map.n - result.planes_map[i].n).norm() > 1e-6 ||
         std::abs(planes_[i].plane_map.d - result.planes_map[i].d) > 1e-6)

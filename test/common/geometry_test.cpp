@@ -83,5 +83,27 @@ TEST(Geometry, SmallAngleExpIsAccurate) {
   EXPECT_LT((T.translation() - Vector3(0.1, 0.2, 0.3)).norm(), 1e-9);
 }
 
+// The correction the asynchronous back end applies to keyframes added during a job,
+// c = T_result * T_current^-1, is applied again and again: each moved pose is the next
+// correction's reference. Projected onto SO(3) each time, the poses stay rigid; composed as
+// plain products, a tiny scale in the first pose doubles with every round.
+TEST(Geometry, RepeatedCorrectionsStayRigid) {
+  std::mt19937 rng(7);
+  auto scaleError = [](const Isometry3& T) {
+    return (T.linear() * T.linear().transpose() - Matrix3::Identity()).norm();
+  };
+  Isometry3 skewed = randomPose(rng);
+  skewed.linear() *= 1.0 + 1e-12;  // rounding, as products of poses leave it
+  Isometry3 raw = skewed, kept = skewed;
+  for (int round = 0; round < 35; ++round) {
+    const Isometry3 optimised = randomPose(rng);
+    raw = (optimised * raw.inverse()) * raw;
+    kept = orthonormalised(orthonormalised(optimised * kept.inverse()) * kept);
+    EXPECT_LT((kept.translation() - optimised.translation()).norm(), 1e-9);
+  }
+  EXPECT_LT(scaleError(kept), 1e-12);
+  EXPECT_GT(scaleError(raw), 1e-3);  // what the projection prevents
+}
+
 }  // namespace
 }  // namespace sgraphs

@@ -1,4 +1,5 @@
-// End to end on construction_site: each robot alone, three seeds.
+// End to end on construction_site: each robot alone, three seeds, and the asynchronous back
+// end, also when it lags many keyframes behind the front end (min_job_s).
 // S-Graph ATE <= 0.5 x odometry ATE; every room the robot walked through detected
 // (recall >= 0.9), no phantom rooms (precision >= 0.95), centre error <= 0.15 m.
 #include <gtest/gtest.h>
@@ -21,6 +22,7 @@ struct Case {
   std::string robot;
   std::uint64_t seed;
   bool asynchronous = false;  // optimise on the backend's worker thread
+  double min_job_s = 0.0;     // asynchronous: a slow back end, many keyframes behind
 };
 
 class ConstructionSite : public ::testing::TestWithParam<Case> {};
@@ -31,7 +33,8 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
   const sim::GroundTruth gt = sim::groundTruthOf(simulation);
   const std::filesystem::path dir = std::filesystem::path(SGRAPHS_BIN_DIR) / ".." / "test-output" /
                                     ("slam_e2e_" + c.robot + "_" + std::to_string(c.seed) +
-                                     (c.asynchronous ? "_async" : ""));
+                                     (c.asynchronous ? "_async" : "") +
+                                     (c.min_job_s > 0.0 ? "_slow" : ""));
   std::filesystem::create_directories(dir);
   std::string error;
   // Ground truth as sgraphs-sim export lays it out (DIR/world.yaml, DIR/<robot>/groundtruth.tum)
@@ -46,6 +49,7 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
   auto source = sim::makeSimSource("construction_site", c.seed, c.robot);
   SlamConfig config;
   config.backend.asynchronous = c.asynchronous;
+  config.backend.min_job_s = c.min_job_s;
   const OfflineResult run = runOffline(*source, config, dir.string());
   ASSERT_TRUE(run.ok) << run.error;
 
@@ -66,10 +70,12 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, ConstructionSite,
                          ::testing::Values(Case{"a", 1}, Case{"b", 1}, Case{"a", 2}, Case{"b", 2},
-                                           Case{"a", 3}, Case{"b", 3}, Case{"a", 1, true}),
+                                           Case{"a", 3}, Case{"b", 3}, Case{"a", 1, true},
+                                           Case{"a", 1, true, 0.05}, Case{"b", 2, true, 0.05}),
                          [](const auto& info) {
                            return info.param.robot + "_seed" + std::to_string(info.param.seed) +
-                                  (info.param.asynchronous ? "_async" : "");
+                                  (info.param.asynchronous ? "_async" : "") +
+                                  (info.param.min_job_s > 0.0 ? "_slow" : "");
                          });
 
 }  // namespace
