@@ -9,7 +9,7 @@ target_link_libraries(sgraphs_agent_config PUBLIC sgraphs_dds sgraphs_slam sgrap
 sgraphs_warnings(sgraphs_agent_config)
 
 add_library(sgraphs_agent_daemon daemon.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp
-            publisher.cpp output_writer.cpp
+            publisher.cpp output_writer.cpp fault_stats.cpp
             session.cpp wire.cpp)
 target_link_libraries(sgraphs_agent_daemon PUBLIC sgraphs_agent_config sgraphs_agent_input
                       sgraphs_dds sgraphs_slam sgraphs_broker sgraphs_fusion sgraphs_descriptor

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "agent/daemon/fault_stats.hpp"
 #include "agent/daemon/synthetic.hpp"
 
 namespace sgraphs::agent {
@@ -265,6 +266,7 @@ void Daemon::writeOutputs() const {
   const auto total = transport_->traffic().total();
   stats["bytes_sent"] = total.bytes_sent;
   stats["bytes_received"] = total.bytes_received;
+  stats["faults"] = faultsJson(peers_, transport_->traffic(), unix_started_s_);
   if (session_) {
     stats["robot_time_s"] = session_->robotTime();
     stats["keyframes"] = session_->keyframes();

@@ -21,6 +21,14 @@ std::optional<PeerEvent> PeerTable::onStatus(const std::string& peer, std::uint6
     change = PeerChange::kJoined;
   } else if (!p.alive) {
     change = PeerChange::kRejoined;
+    for (auto a = absences_.rbegin(); a != absences_.rend(); ++a) {
+      if (a->peer != peer) continue;
+      if (a->back_s < 0.0) {
+        a->back_s = wall_s;
+        a->incarnation_after = incarnation;
+      }
+      break;
+    }
   } else if (p.incarnation != incarnation) {
     change = PeerChange::kRestarted;  // came back before its old lease ran out
   }
@@ -40,6 +48,7 @@ std::optional<PeerEvent> PeerTable::onWriterLost(const std::string& writer, doub
     if (p.alive && p.writer == writer) {
       p.alive = false;
       history_.push_back(PeerEvent{PeerChange::kLeft, name, wall_s});
+      absences_.push_back(PeerAbsence{name, wall_s, -1.0, p.incarnation, 0});
       return history_.back();
     }
   }

@@ -20,6 +20,16 @@ struct PeerEvent {
   double wall_s;  // seconds since this agent started
 };
 
+// A period in which a peer was not alive: from its liveliness lost until it was heard again (a
+// link that came back, or a restart); back_s < 0 while it has not come back.
+struct PeerAbsence {
+  std::string peer;
+  double left_s = 0.0;  // seconds since this agent started, as in PeerEvent
+  double back_s = -1.0;
+  std::uint64_t incarnation_before = 0;  // a different incarnation after it = a restart
+  std::uint64_t incarnation_after = 0;
+};
+
 class PeerTable {
  public:
   // A status sample from `peer`, written by the DDS writer `writer` (an opaque handle).
@@ -31,6 +41,8 @@ class PeerTable {
   std::vector<std::string> alive() const;
   bool isAlive(const std::string& peer) const;
   const std::vector<PeerEvent>& history() const { return history_; }
+  // Every absence of every peer, in the order they began.
+  const std::vector<PeerAbsence>& absences() const { return absences_; }
 
  private:
   struct Peer {
@@ -41,6 +53,7 @@ class PeerTable {
   };
   std::map<std::string, Peer> peers_;
   std::vector<PeerEvent> history_;
+  std::vector<PeerAbsence> absences_;
 };
 
 }  // namespace sgraphs::agent

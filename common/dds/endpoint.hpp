@@ -46,7 +46,10 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
   // Returns false if Fast DDS refused the sample (resource limits, blocking timeout).
   bool write(const T& sample) {
     T copy = sample;  // Fast DDS takes a non-const pointer
-    if (!writer_->write(&copy)) return false;
+    if (!writer_->write(&copy)) {
+      traffic_.writes_failed += 1;
+      return false;
+    }
     // Fast DDS sends one copy per matched remote reader (unicast), or one to the readers'
     // multicast group; our own readers get theirs in-process. Samples kept for late joiners
     // (transient-local) and repairs are not counted again.
@@ -122,6 +125,11 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
     if (on_liveliness_) on_liveliness_(status);
+  }
+
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                      const eprosima::fastdds::dds::SampleLostStatus& status) override {
+    if (status.total_count_change > 0) traffic_.samples_lost += static_cast<std::uint64_t>(status.total_count_change);
   }
 
  private:

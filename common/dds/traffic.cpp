@@ -28,7 +28,7 @@ std::map<std::string, TrafficCounters::Totals> TrafficCounters::snapshot() const
   std::map<std::string, Totals> out;
   for (const auto& [name, t] : topics_) {
     out[name] = Totals{t.samples_sent.load(), t.bytes_sent.load(), t.samples_received.load(),
-                       t.bytes_received.load()};
+                       t.bytes_received.load(), t.samples_lost.load(), t.writes_failed.load()};
   }
   return out;
 }
@@ -40,6 +40,8 @@ TrafficCounters::Totals TrafficCounters::total() const {
     sum.bytes_sent += t.bytes_sent;
     sum.samples_received += t.samples_received;
     sum.bytes_received += t.bytes_received;
+    sum.samples_lost += t.samples_lost;
+    sum.writes_failed += t.writes_failed;
   }
   return sum;
 }

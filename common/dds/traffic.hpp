@@ -15,6 +15,10 @@ struct TopicTraffic {
   std::atomic<std::uint64_t> bytes_sent{0};
   std::atomic<std::uint64_t> samples_received{0};
   std::atomic<std::uint64_t> bytes_received{0};
+  // Samples a writer sent that never reached our reader (DDS SampleLost: a gap in the writer's
+  // sequence numbers, e.g. a keep-last revision replaced before a lossy link delivered it).
+  std::atomic<std::uint64_t> samples_lost{0};
+  std::atomic<std::uint64_t> writes_failed{0};  // writes Fast DDS refused
 };
 
 // Estimated IP bytes on the wire for one sample of `serialized` CDR bytes sent to one reader:
@@ -40,9 +44,10 @@ class TrafficCounters {
  public:
   TopicTraffic& topic(const std::string& name);
   // A consistent copy for reports: topic -> {samples_sent, bytes_sent, samples_received,
-  // bytes_received}.
+  // bytes_received, samples_lost, writes_failed}.
   struct Totals {
     std::uint64_t samples_sent = 0, bytes_sent = 0, samples_received = 0, bytes_received = 0;
+    std::uint64_t samples_lost = 0, writes_failed = 0;
   };
   std::map<std::string, Totals> snapshot() const;
   Totals total() const;

@@ -127,6 +127,25 @@ TEST_F(PeerFusionTest, APeerThatLeftKeepsItsLinkAndItsRoomsUntilHeardAgain) {
   EXPECT_TRUE(fusion.peers().at("charlie").alive);
 }
 
+TEST_F(PeerFusionTest, APeerThatLeftKeepsItsRoomsWhereTheyWere) {
+  alignAll();
+  std::map<PeerRoomKey, Vector3> before;
+  for (const auto& [key, imported] : fusion.imports().rooms()) before[key] = imported.room.centre_map;
+  ASSERT_FALSE(before.empty());
+  fusion.peerLeft("bravo", 42.0);
+  fusion.peerLeft("charlie", 42.0);
+  // Our map goes on changing; theirs are frozen at their last vertices and alignment.
+  for (double t = 43.0; t < 46.0; t += 1.0) {
+    fusion.mapChanged();
+    fusion.update(alpha.rooms, alpha.planes, t);
+  }
+  ASSERT_EQ(fusion.imports().rooms().size(), before.size());
+  for (const auto& [key, imported] : fusion.imports().rooms()) {
+    EXPECT_LT((imported.room.centre_map - before.at(key)).norm(), 1e-9) << key.first << " room " << key.second;
+  }
+  expectEveryWorldRoomOnce(fusion.withImports(ownMap()));
+}
+
 TEST_F(PeerFusionTest, AnEstimateWithABadCovarianceIsDroppedAndCounted) {
   broker::Alignment bad = alignment("bravo", "charlie", truth(T_world_bravo, T_world_charlie));
   bad.covariance(2, 2) = -1.0;
