@@ -100,6 +100,8 @@ Keys agentKeys(AgentConfig& c) {
        "a silent peer is dropped after this long (s)"},
       {"dds.bulk_bytes_per_s", &c.dds.bulk_bytes_per_s, above(0),
        "flow controller rate of room geometry (bytes/s)"},
+      {"dds.max_message_bytes", &c.dds.max_message_bytes, within(1000, 65500),
+       "largest UDP datagram; 1400 on lossy links: samples go as MTU-sized fragments"},
       {"dds.max_instances", &c.dds.max_instances, above(0),
        "rooms / planes per keyed topic (Fast DDS' default of 10 drops writes)"},
       {"dds.user_multicast", &c.dds.user_multicast, anyValue(),

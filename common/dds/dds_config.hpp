@@ -18,6 +18,11 @@ struct DdsConfig {
   std::vector<std::string> interfaces{"127.0.0.1"};  // addresses or interface names DDS may use
   double liveliness_lease_s = 2.0;                   // a peer is lost after this long unheard
   double bulk_bytes_per_s = 4.0e6;                   // flow controller rate of bulk topics
+  // Largest RTPS datagram (UDPv4 maxMessageSize). A bigger sample is sent as DATA_FRAGs of
+  // about this size, each repaired on its own. At the default a 30 KB room geometry is one
+  // datagram of ~22 IP fragments, all lost if one is: on a link losing 10 % each way it
+  // practically never arrives; 1400 (one Ethernet/Wi-Fi frame) makes it arrive.
+  std::uint32_t max_message_bytes = 65500;
   std::uint32_t max_instances = 20000;               // per keyed state topic (rooms, planes)
   std::string user_multicast;                        // "" = user data unicast to each reader;
                                                      // "239.255.0.2": readers also listen on that

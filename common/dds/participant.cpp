@@ -90,6 +90,7 @@ fdds::DomainParticipantQos buildQos(const DdsConfig& config, const std::string& 
   udp->interfaceWhiteList = addresses;
   udp->sendBufferSize = 1 << 21;
   udp->receiveBufferSize = 1 << 21;
+  udp->maxMessageSize = config.max_message_bytes;
   qos.transport().user_transports.push_back(udp);
   if (config.shared_memory) {
     qos.transport().user_transports.push_back(

@@ -17,7 +17,8 @@ directories and checks, per robot:
     map with centres closer than 0.5 m, keyframe stamps strictly increasing.
 --peer-left PEER: PEER left the run for good before the end; the rooms and planes imported from
 it must each match one of the reference's (kept, frozen at its last alignment), at least one of
-them must be there, and they may be fewer. Exit 1 if any check fails; --json writes the figures.
+its rooms must be there, and they may be fewer. Its walls are at the revision it last sent,
+the reference's at its final one: they are held to 5 cm / 0.5 deg. Exit 1 if any check fails; --json writes the figures.
 """
 import argparse
 import json
@@ -28,6 +29,9 @@ import sys
 MAX_OFFSET_M = 0.02
 MAX_ANGLE_DEG = 0.2
 MIN_ROOM_SEPARATION_M = 0.5
+# The walls of a peer that left are at the revision it last sent; the reference holds the later
+# revisions its own optimisation made of them, so they are compared this much more loosely.
+LEFT_PEER_WALL_FACTOR = 2.5
 
 
 def load(run, robot):
@@ -147,6 +151,8 @@ def compare_planes(robot, source, ref, run, subset, failures, figures):
         if len(run) != len(ref):
             failures.append(f"{robot}: {len(run)} planes of {source}, the reference has {len(ref)}")
         pairs = greedy_match(ref, run, cost)
+    max_m, max_deg = (MAX_OFFSET_M, MAX_ANGLE_DEG) if not subset else \
+        (LEFT_PEER_WALL_FACTOR * MAX_OFFSET_M, LEFT_PEER_WALL_FACTOR * MAX_ANGLE_DEG)
     worst_m = worst_deg = 0.0
     for r, x in pairs:
         if r is None or x is None or r["kind"] != x["kind"]:
@@ -156,7 +162,7 @@ def compare_planes(robot, source, ref, run, subset, failures, figures):
         offset = plane_offset(r, x)
         angle = angle_deg(r["n"], x["n"])
         worst_m, worst_deg = max(worst_m, offset), max(worst_deg, angle)
-        if offset > MAX_OFFSET_M or angle > MAX_ANGLE_DEG:
+        if offset > max_m or angle > max_deg:
             failures.append(f"{robot}: plane {x['id']} of {source} {offset * 100:.1f} cm / {angle:.2f} deg "
                             f"from the reference's plane {r['id']}")
     figures[f"planes_{source}"] = {"reference": len(ref), "run": len(run), "worst_offset_m": worst_m,

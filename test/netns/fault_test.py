@@ -11,6 +11,7 @@ sgf-<pid>), DDS on the namespace's eth0, shared memory off, replaying on one sha
                 with the same agent.state_dir
   link_down     b's link down for 20 s once both are aligned, then up
   packet_loss   10 % of the UDP packets dropped each way on every host's link, the whole run
+                (dds.max_message_bytes 1400, as on a lossy robot link)
   late_joiner   b started only after a's input has ended (a lingers for b's whole run)
   peer_leaves   b killed for good (SIGKILL) once both are aligned; a maps on to the end
 Then compare_runs.py: each final map matches the reference's (rooms, room centres and walls
@@ -37,6 +38,7 @@ ALIGNED_ROBOT_TIME_S = 50.0  # a fault starts once both agents hold each other a
 KILL_RESTART_DELAY_S = 10.0
 LINK_DOWN_S = 20.0
 LOSS_PCT = 10
+LOSSY_MESSAGE_BYTES = 1400
 LINGER_S = 10.0              # after its input, an agent serves peers this long (every mode)
 START_DELAY_S = 3.0          # robot time 0 is this long after the agents are started
 WAIT_MARGIN_S = 120.0        # slack on every bounded wait beyond the replay's own length
@@ -218,6 +220,9 @@ def scenario(mode, args, fabric, world_dir, timings):
     start = time.time() + START_DELAY_S
     fault = {}
     state_b = [f"agent.state_dir={out}/state_b"] if mode == "kill_restart" else []
+    # On a lossy link samples go as MTU-sized fragments (dds.max_message_bytes), so that one lost
+    # packet costs one fragment's repair, not the whole sample's.
+    lossy = [f"dds.max_message_bytes={LOSSY_MESSAGE_BYTES}"] if mode == "packet_loss" else []
     if mode == "late_joiner":
         # a lingers long enough to serve b through b's whole run (its own replay clock).
         linger_a = motion_s(world_dir, "b") / args.rate + START_DELAY_S + 2 * LINGER_S
@@ -230,7 +235,7 @@ def scenario(mode, args, fabric, world_dir, timings):
         deadline = time.time() + linger_a + WAIT_MARGIN_S
     else:
         for robot in ROBOTS:
-            fabric.start(robot, start, state_b if robot == "b" else [])
+            fabric.start(robot, start, lossy + (state_b if robot == "b" else []))
     if mode in ("kill_restart", "link_down", "peer_leaves"):
         wait_for("both agents aligned", aligned(out), deadline, fabric)
         fault["at_robot_time_s"] = stats(out, "b").get("robot_time_s")
