@@ -7,7 +7,8 @@ add_library(sgraphs_broker
   ring_key_index.cpp
   room_match.cpp
   hypothesis_selection.cpp
-  graph_broker.cpp)
+  graph_broker.cpp
+  broker_state.cpp)
 target_link_libraries(sgraphs_broker
   PUBLIC sgraphs_common sgraphs_descriptor sgraphs_registration
   PRIVATE nanoflann::nanoflann)

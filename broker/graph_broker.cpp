@@ -97,8 +97,9 @@ bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
   Peer& peer = peers_[d.agent];
   const auto it = peer.rooms.find(d.room_id);
   if (it != peer.rooms.end()) {
-    if (d.revision < it->second.descriptor.revision) return dropSample("descriptor_stale");
-    if (d.revision == it->second.descriptor.revision) return true;  // re-delivery
+    const bool renewed = it->second.renewed;
+    if (d.revision < it->second.descriptor.revision && !renewed) return dropSample("descriptor_stale");
+    if (d.revision == it->second.descriptor.revision && !renewed) return true;  // re-delivery
     forgetPeerRoom(peer, d.room_id);
   }
   ++stats_.descriptors_received;
@@ -107,6 +108,7 @@ bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
   room.sc = std::move(decoded.descriptor);
   if (const auto held = peer.geometry.find(d.room_id);
       held != peer.geometry.end() && d.stamp_s - held->second.descriptor_stamp_s < config_.geometry_refresh_s) {
+    room.geometry = held->second.geometry;
     room.source = held->second.source;
     room.has_geometry = true;
     ++stats_.geometry_reused;
@@ -114,6 +116,12 @@ bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
   peer.twins_dirty = true;
   peer.hypotheses_changed = true;
   return true;
+}
+
+void GraphBroker::peerRestarted(const std::string& peer) {
+  const auto it = peers_.find(peer);
+  if (it == peers_.end()) return;
+  for (auto& [id, room] : it->second.rooms) room.renewed = true;
 }
 
 void GraphBroker::forgetPeerRoom(Peer& peer, RoomId peer_room) {
@@ -142,9 +150,10 @@ bool GraphBroker::onPeerGeometry(const RoomGeometry& g) {
   if (room.has_geometry) return true;  // answer to a retried request, or held already
   RoomCloudDecode decoded = decodeRoomCloud(g.geometry, config_.max_geometry_bytes);
   if (!decoded.ok) return dropSample(decoded.reason);
+  room.geometry = g.geometry;
   room.source = prepareRoomSource(decoded.points_room, config_.registration);
   room.has_geometry = true;
-  peer_it->second.geometry[g.room_id] = HeldGeometry{room.descriptor.stamp_s, room.source};
+  peer_it->second.geometry[g.room_id] = HeldGeometry{room.descriptor.stamp_s, room.geometry, room.source};
   ++(room.requests_sent > 0 ? stats_.geometry_received : stats_.geometry_overheard);
   return true;
 }

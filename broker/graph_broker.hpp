@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "broker/broker_config.hpp"
+#include "broker/broker_state.hpp"
 #include "broker/hypothesis_selection.hpp"
 #include "broker/ring_key_index.hpp"
 #include "broker/room_match.hpp"
@@ -27,21 +28,6 @@ struct BrokerOutput {
   std::vector<GeometryRequest> geometry_requests;  // to send (sgraphs/geometry_requests)
   std::vector<Alignment> alignments;               // new or refined (sgraphs/alignments)
   std::vector<RejectedCandidate> rejected;         // candidates rejected during this step
-};
-
-struct BrokerStats {
-  std::uint64_t descriptors_received = 0;
-  std::uint64_t candidates = 0;               // room pairs that passed the descriptor stage
-  std::uint64_t geometry_requests_sent = 0;
-  std::uint64_t geometry_received = 0;
-  std::uint64_t geometry_served = 0;
-  std::uint64_t geometry_reused = 0;          // new revisions served by geometry we held
-  std::uint64_t geometry_overheard = 0;       // answers to another agent's request, kept
-  std::uint64_t geometry_shared = 0;          // requests served by an answer already sent
-  std::uint64_t room_registrations = 0;       // VGICP runs (one per yaw hypothesis)
-  std::uint64_t hypotheses = 0;               // room matches that passed validation
-  std::uint64_t alignments_published = 0;
-  std::uint64_t alignment_conflicts = 0;      // later evidence disagreeing with a published one
 };
 
 class GraphBroker {
@@ -75,6 +61,17 @@ class GraphBroker {
   const BrokerStats& stats() const { return stats_; }
   const BrokerConfig& config() const { return config_; }
 
+  // The peer started over without its state: its room ids and revisions begin again, so its
+  // next descriptor of each room replaces the held one whatever its revision.
+  void peerRestarted(const std::string& peer);
+
+  // Everything it knows, to save and restore an agent's state (broker_state.cpp); restored,
+  // it goes on exactly where it was (no candidate examined or validated twice).
+  BrokerState state() const;
+  // Into a broker that holds nothing yet; false (and nothing restored) if a saved sample no
+  // longer decodes under this configuration.
+  bool restore(const BrokerState& state);
+
  private:
   struct OwnEntry {
     OwnRoom room;
@@ -90,10 +87,13 @@ class GraphBroker {
     int requests_sent = 0;
     double last_request_s = 0.0;
     bool has_geometry = false;
+    CompactRoomCloud geometry;  // as received (saved with the agent's state)
     PreparedCloud source;
+    bool renewed = false;  // its owner started over: the next revision replaces any
   };
   struct HeldGeometry {
     double descriptor_stamp_s = 0.0;  // robot time of the revision it was asked for
+    CompactRoomCloud geometry;
     PreparedCloud source;
   };
   struct Candidate {

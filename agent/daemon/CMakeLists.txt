@@ -10,7 +10,7 @@ sgraphs_warnings(sgraphs_agent_config)
 
 add_library(sgraphs_agent_daemon daemon.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp
             publisher.cpp output_writer.cpp
-            session.cpp wire.cpp)
+            session.cpp wire.cpp state_store.cpp)
 target_link_libraries(sgraphs_agent_daemon PUBLIC sgraphs_agent_config sgraphs_agent_input
                       sgraphs_dds sgraphs_slam sgraphs_broker sgraphs_fusion sgraphs_descriptor
                       spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)

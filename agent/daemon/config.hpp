@@ -23,6 +23,8 @@ struct AgentSection {
   double linger_s = -1.0;         // after the input ends: serve peers this long, then exit; <0 = until signalled
   double status_period_s = 1.0;   // AgentStatus publication period
   double stats_period_s = 2.0;    // stats.json rewrite period
+  std::string state_dir;          // save the state here and resume from it on start; empty = off
+  double state_period_s = 2.0;    // state save period (wall s)
 };
 
 struct InputSection {

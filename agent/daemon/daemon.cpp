@@ -51,6 +51,13 @@ Daemon::Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source)
     session_ = std::make_unique<Session>(config_, *transport_, std::move(source));
   }
   clock_start_unix_s_ = config_.input.start_unix_s > 0.0 ? config_.input.start_unix_s : unix_started_s_;
+  if (!config_.agent.state_dir.empty()) {
+    if (session_) {
+      resumeFromState();
+    } else {
+      spdlog::warn("agent.state_dir: input.type none has no state to save; ignored");
+    }
+  }
   spdlog::info("agent '{}' on DDS domain {} (interfaces {}, shm {}, multicast {})",
                config_.agent.name, config_.dds.domain_id, fmt::join(config_.dds.interfaces, ","),
                config_.dds.shared_memory ? "on" : "off", config_.dds.multicast ? "on" : "off");
@@ -64,10 +71,72 @@ double Daemon::uptime() const {
 
 Inbox& Daemon::inbox() { return session_ ? static_cast<Inbox&>(*session_) : recording_; }
 
-double Daemon::replayClock() const {
-  const double unix_now =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  return (unix_now - clock_start_unix_s_) * config_.input.rate;
+double Daemon::unixNow() const {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+double Daemon::replayClock() const { return (unixNow() - clock_start_unix_s_) * config_.input.rate; }
+
+// On the shared replay clock the input has gone on while we were down: its frames already past
+// are skipped. Without a shared clock (or as fast as possible) the input goes on from the first
+// frame not played, robot time continuing from there.
+void Daemon::resumeFromState() {
+  state_store_ = std::make_unique<StateStore>(config_.agent.state_dir);
+  std::optional<AgentState> saved = state_store_->load(identityOf(config_));
+  if (!saved) {
+    spdlog::info("agent.state_dir {}: no saved state, starting afresh", config_.agent.state_dir);
+    return;
+  }
+  const bool shared_clock = config_.input.rate > 0.0 && config_.input.start_unix_s > 0.0;
+  const std::optional<double> due = shared_clock ? std::optional<double>(replayClock()) : std::nullopt;
+  RestartRecord record;
+  record.unix_s = unixNow();
+  record.state_age_s = record.unix_s - saved->saved_unix_s;
+  record.saved_robot_time_s = saved->session.robot_time_s;
+  try {
+    record.frames_skipped = session_->restore(std::move(saved->session), due);
+  } catch (const std::exception& e) {
+    throw StateError("the saved state file '" + state_store_->statePath().string() + "': " + e.what());
+  }
+  if (config_.input.rate > 0.0 && !shared_clock && !session_->ended()) {
+    clock_start_unix_s_ = record.unix_s - session_->nextStamp() / config_.input.rate;
+  }
+  record.resumed_robot_time_s = session_->ended() ? session_->robotTime() : session_->nextStamp();
+  record.keyframes = session_->keyframes();
+  record.planes = session_->planes();
+  record.rooms = session_->rooms();
+  const auto [peer_rooms, peer_planes] = session_->peerVertices();
+  record.peer_rooms = peer_rooms;
+  record.peer_planes = peer_planes;
+  record.alignments = session_->alignedPeers().size();
+  record.broker_alignments = session_->brokerAlignments();
+  incarnation_ = saved->incarnation;
+  transport_->traffic().add(saved->traffic);
+  restarts_ = std::move(saved->restarts);
+  restarts_.push_back(record);
+  spdlog::info("resumed from {} (saved {:.1f} s ago at robot time {:.1f} s): {} keyframes, {} rooms, {} peer "
+               "rooms, {} peers aligned; {} frames skipped, going on at robot time {:.1f} s",
+               state_store_->statePath().string(), record.state_age_s, record.saved_robot_time_s, record.keyframes,
+               record.rooms, record.peer_rooms, record.alignments, record.frames_skipped,
+               record.resumed_robot_time_s);
+}
+
+void Daemon::saveState() {
+  if (!state_store_ || !session_) return;
+  AgentState state;
+  state.identity = identityOf(config_);
+  state.saved_unix_s = unixNow();
+  state.incarnation = incarnation_;
+  state.session = session_->state();
+  state.traffic = transport_->traffic().snapshot();
+  state.restarts = restarts_;
+  std::string error;
+  if (state_store_->save(state, error)) {
+    ++state_saves_;
+    state_saved_unix_s_ = state.saved_unix_s;
+  } else if (state_save_failures_++ % 100 == 0) {
+    spdlog::warn("agent.state_dir: could not save the state: {}", error);
+  }
 }
 
 // Plays every frame that is due on the replay clock; as fast as possible, one frame per call so
@@ -97,6 +166,8 @@ void Daemon::run(const std::atomic<bool>& stop) {
   const auto status_period = std::chrono::duration<double>(config_.agent.status_period_s);
   auto next_tick = std::chrono::steady_clock::now();
   auto next_stats = next_tick;
+  auto next_state = next_tick + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(config_.agent.state_period_s));
   while (!stop.load()) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= next_tick) {
@@ -104,6 +175,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
       next_tick = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(status_period);
     }
     if (session_ && now >= next_broker) {
+      if (config_.input.rate > 0.0) session_->clockAt(replayClock());
       session_->brokerRound(session_->robotTime());
       next_broker = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(config_.publish.broker_period_s));
@@ -113,6 +185,11 @@ void Daemon::run(const std::atomic<bool>& stop) {
       writeOutputs();
       next_stats = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(config_.agent.stats_period_s));
+    }
+    if (state_store_ && now >= next_state) {
+      saveState();
+      next_state = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(config_.agent.state_period_s));
     }
     if (config_.agent.linger_s >= 0.0 && input_ended_s_ >= 0.0 &&
         uptime() - input_ended_s_ >= config_.agent.linger_s) {
@@ -132,6 +209,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
     }
   }
   publishStatus("stopping");
+  saveState();
   writeOutputs();
   if (session_) session_->writeOutputs();  // the final map and alignments
 }
@@ -145,6 +223,7 @@ void Daemon::handle(Event&& event) {
                                               e.writer, uptime())) {
               spdlog::info("peer {} {} ({} alive)", change->peer, toString(change->change),
                            peers_.alive().size());
+              if (change->new_incarnation && session_) session_->onPeerRestarted(change->peer);
             }
           },
           [&](WriterLost& e) {
@@ -289,6 +368,32 @@ void Daemon::writeOutputs() const {
   }
   stats["rejected"] = transport_->rejected().snapshot();
   stats["rejected_total"] = transport_->rejected().total();
+  if (state_store_) {
+    nlohmann::json restarts = nlohmann::json::array();
+    for (const RestartRecord& r : restarts_) {
+      restarts.push_back({{"unix_s", r.unix_s},
+                          {"state_age_s", r.state_age_s},
+                          {"saved_robot_time_s", r.saved_robot_time_s},
+                          {"resumed_robot_time_s", r.resumed_robot_time_s},
+                          {"frames_skipped", r.frames_skipped},
+                          {"keyframes", r.keyframes},
+                          {"planes", r.planes},
+                          {"rooms", r.rooms},
+                          {"peer_rooms", r.peer_rooms},
+                          {"peer_planes", r.peer_planes},
+                          {"alignments", r.alignments},
+                          {"broker_alignments", r.broker_alignments}});
+    }
+    stats["restarts"] = restarts.size();
+    // What the latest resume recovered (null before any), then every resume, oldest first.
+    stats["recovered"] = restarts.empty() ? nlohmann::json(nullptr) : restarts.back();
+    stats["restart_history"] = restarts;
+    stats["state"] = {{"dir", config_.agent.state_dir},
+                      {"saves", state_saves_},
+                      {"save_failures", state_save_failures_},
+                      {"bytes", state_store_->lastStateBytes()},
+                      {"saved_unix_s", state_saved_unix_s_}};
+  }
   stats["security"] = {{"enabled", config_.security.enabled},
                        {"refused_participants", transport_->refusedParticipants()}};
   const fs::path dir(config_.output.dir);

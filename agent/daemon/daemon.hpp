@@ -14,6 +14,7 @@
 #include "agent/daemon/inbox.hpp"
 #include "agent/daemon/peer_table.hpp"
 #include "agent/daemon/session.hpp"
+#include "agent/daemon/state_store.hpp"
 #include "agent/daemon/transport.hpp"
 #include "agent/input/sensor_source.hpp"
 
@@ -40,6 +41,11 @@ class Daemon {
   double replayClock() const;
   void playInput();
   Inbox& inbox();
+  // agent.state_dir: resume from the saved state if there is one (throws StateError when it
+  // cannot be resumed), and save it.
+  void resumeFromState();
+  void saveState();
+  double unixNow() const;
 
   AgentConfig config_;
   std::uint64_t incarnation_;
@@ -53,6 +59,10 @@ class Daemon {
   std::set<std::string> geometry_requested_;  // peers whose first room we asked for
   double input_ended_s_ = -1.0;               // uptime at which the input ended; <0 = running
   double clock_start_unix_s_ = 0.0;           // wall-clock instant of robot time 0
+  std::unique_ptr<StateStore> state_store_;    // agent.state_dir set
+  std::vector<RestartRecord> restarts_;        // every resume of this agent, oldest first
+  std::uint64_t state_saves_ = 0, state_save_failures_ = 0;
+  double state_saved_unix_s_ = 0.0;
 };
 
 }  // namespace sgraphs::agent

@@ -24,12 +24,13 @@ std::optional<PeerEvent> PeerTable::onStatus(const std::string& peer, std::uint6
   } else if (p.incarnation != incarnation) {
     change = PeerChange::kRestarted;  // came back before its old lease ran out
   }
+  const bool new_incarnation = !inserted && p.incarnation != incarnation;
   p.alive = true;
   p.incarnation = incarnation;
   p.writer = writer;
   p.last_heard_s = wall_s;
   if (!change) return std::nullopt;
-  history_.push_back(PeerEvent{*change, peer, wall_s});
+  history_.push_back(PeerEvent{*change, peer, wall_s, new_incarnation});
   return history_.back();
 }
 
@@ -39,7 +40,7 @@ std::optional<PeerEvent> PeerTable::onWriterLost(const std::string& writer, doub
     // expiring later must not remove the new one.
     if (p.alive && p.writer == writer) {
       p.alive = false;
-      history_.push_back(PeerEvent{PeerChange::kLeft, name, wall_s});
+      history_.push_back(PeerEvent{PeerChange::kLeft, name, wall_s, false});
       return history_.back();
     }
   }

@@ -1,5 +1,5 @@
 // Which peers are alive: joined on their first status, left when their liveliness is lost,
-// rejoined when they speak again (a restart shows as a new incarnation). Pure, single-threaded.
+// rejoined when they speak again (a restart without saved state shows as a new incarnation). Pure, single-threaded.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +18,9 @@ struct PeerEvent {
   PeerChange change;
   std::string peer;
   double wall_s;  // seconds since this agent started
+  // It came back as a new incarnation: it started over without its saved state (a peer that
+  // resumes from its state keeps its incarnation).
+  bool new_incarnation = false;
 };
 
 class PeerTable {

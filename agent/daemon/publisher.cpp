@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "agent/daemon/wire.hpp"
 
@@ -66,6 +67,13 @@ std::vector<const slam::Room*> Publisher::roomsToSend(const std::vector<slam::Ro
     if (sent == sent_rooms_.end() || roomChanged(room, sent->second, config_)) out.push_back(&room);
   }
   return out;
+}
+
+void Publisher::restore(State state) {
+  descriptors_ = std::move(state.descriptors);
+  sent_planes_ = std::move(state.sent_planes);
+  sent_rooms_ = std::move(state.sent_rooms);
+  first_sent_s_ = std::move(state.first_sent_s);
 }
 
 void Publisher::sent(const slam::PlaneLandmark& plane) { sent_planes_[plane.id] = plane; }

@@ -36,12 +36,25 @@ class Publisher {
   // Robot time each room was first sent, by id.
   const std::map<int, double>& firstSent() const { return first_sent_s_; }
 
- private:
+  // What was sent, to save and restore an agent's state: revisions go on from there.
   struct DescriptorState {
     std::uint32_t revision = 0;
     std::size_t keyframes = 0;
     Vector3 centre_map = Vector3::Zero();
   };
+  struct State {
+    std::map<int, DescriptorState> descriptors;
+    std::map<int, slam::PlaneLandmark> sent_planes;
+    std::map<int, slam::Room> sent_rooms;
+    std::map<int, double> first_sent_s;
+  };
+  State state() const { return {descriptors_, sent_planes_, sent_rooms_, first_sent_s_}; }
+  void restore(State state);
+  // The latest vertices sent, by id (republished into a restarted agent's fresh writers).
+  const std::map<int, slam::PlaneLandmark>& sentPlanes() const { return sent_planes_; }
+  const std::map<int, slam::Room>& sentRooms() const { return sent_rooms_; }
+
+ private:
   PublishSection config_;
   std::map<int, DescriptorState> descriptors_;
   std::map<int, slam::PlaneLandmark> sent_planes_;

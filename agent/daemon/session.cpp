@@ -6,6 +6,7 @@
 
 #include "agent/daemon/output_writer.hpp"
 #include "agent/daemon/wire.hpp"
+#include "agent/input/resume.hpp"
 #include "common/descriptor/room_keyframe.hpp"
 
 namespace sgraphs::agent {
@@ -46,6 +47,7 @@ void Session::step() {
   if (!pending_) return;
   const input::SensorFrame frame = *pending_;
   robot_time_s_ = frame.stamp_s;
+  played_ = true;
   if (sgraph_->addOdometry(frame)) {
     // The per-keyframe step (paper §III-A): the S-Graph takes the scan; rooms that changed
     // enough get a new descriptor (§III-B) and what changed is published (§III-D).
@@ -55,6 +57,54 @@ void Session::step() {
     publishVertices();
   }
   pending_ = source_->next();
+}
+
+SessionState Session::state() const {
+  SessionState s;
+  s.robot_time_s = robot_time_s_;
+  if (pending_) s.next_frame = pending_->index;
+  s.sgraph = sgraph_->state();
+  s.publisher = publisher_.state();
+  s.broker = broker_.state();
+  s.fusion = fusion_.state();
+  return s;
+}
+
+std::uint64_t Session::restore(SessionState s, std::optional<double> due_s) {
+  sgraph_->restore(std::move(s.sgraph));
+  publisher_.restore(std::move(s.publisher));
+  if (!broker_.restore(s.broker)) {
+    throw std::runtime_error("the saved broker state does not decode under this configuration (broker.descriptor.*)");
+  }
+  fusion_.restore(std::move(s.fusion));
+  fusion_.mapChanged();
+  robot_time_s_ = s.robot_time_s;
+  played_ = true;
+  const std::uint64_t skipped = input::resumeInput(*source_, pending_, s.next_frame, due_s);
+  republish();
+  return skipped;
+}
+
+std::size_t Session::brokerAlignments() const {
+  std::size_t n = 0;
+  for (const auto& [name, peer] : fusion_.peers()) n += peer.broker.has_value();
+  return n;
+}
+
+void Session::clockAt(double robot_time_s) {
+  if (!played_) robot_time_s_ = std::max(robot_time_s_, robot_time_s);
+}
+
+void Session::republish() {
+  const std::string& self = config_.agent.name;
+  for (const auto& room : sgraph_->rooms()) {
+    if (const auto descriptor = broker_.ownDescriptor(room.id)) transport_.publish(wire::toMsg(*descriptor, descriptor->stamp_s));
+  }
+  for (const auto& [id, plane] : publisher_.sentPlanes()) transport_.publish(wire::toMsg(plane, self, robot_time_s_));
+  for (const auto& [id, room] : publisher_.sentRooms()) transport_.publish(wire::toMsg(room, self, robot_time_s_));
+  for (const auto& [name, peer] : fusion_.peers()) {
+    if (peer.own) transport_.publish(wire::toMsg(*peer.own));
+  }
 }
 
 void Session::publishDescriptors() {
@@ -194,6 +244,13 @@ void Session::onAlignment(const msg::Alignment& s) {
 void Session::onPeerLeft(const std::string& peer) {
   fusion_.peerLeft(peer, robot_time_s_);
   spdlog::debug("peer {} left at robot time {:.1f} s: its imported rooms stay in our map", peer, robot_time_s_);
+}
+
+void Session::onPeerRestarted(const std::string& peer) {
+  broker_.peerRestarted(peer);
+  fusion_.peerRestarted(peer);
+  spdlog::info("peer {} started over without its state: its next vertices and descriptors replace ours of it",
+               peer);
 }
 
 void Session::onGeometryRequest(const msg::GeometryRequest& s) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/daemon/agent_state.hpp"
 #include "agent/daemon/config.hpp"
 #include "agent/daemon/inbox.hpp"
 #include "agent/daemon/publisher.hpp"
@@ -40,6 +41,18 @@ class Session : public Inbox {
   void finish();
   void writeOutputs() const;
 
+  // Everything needed to go on after a restart (agent_state.hpp).
+  SessionState state() const;
+  // Into a session that has played nothing yet: the saved graph, broker, fusion and publication
+  // state, the input moved to the first frame not played. With `due_s` (the replay clock's
+  // robot time now), frames earlier than it are skipped: the returned count. Then everything
+  // we publish goes out again, at the revisions peers hold, so that the new DDS writers
+  // carry it for late joiners.
+  std::uint64_t restore(SessionState state, std::optional<double> due_s);
+  // Before the first frame the robot time follows the replay clock (a late start is not
+  // robot time 0).
+  void clockAt(double robot_time_s);
+
   double robotTime() const { return robot_time_s_; }
   std::size_t keyframes() const { return sgraph_->keyframes().size(); }
   std::size_t rooms() const { return sgraph_->rooms().size(); }
@@ -47,6 +60,9 @@ class Session : public Inbox {
   const broker::GraphBroker& broker() const { return broker_; }
   // Peers whose maps we hold in our frame (directly aligned or through a chain).
   std::vector<std::string> alignedPeers() const { return fusion_.linkedPeers(); }
+  // Peers' vertices held (rooms, planes); peers the broker itself aligned us with.
+  std::pair<std::size_t, std::size_t> peerVertices() const { return fusion_.peerVertices(); }
+  std::size_t brokerAlignments() const;
 
   // Inbox: validated peer samples, converted once here (wire).
   void onRoomDescriptor(const msg::RoomDescriptor& s) override;
@@ -56,6 +72,8 @@ class Session : public Inbox {
   void onAlignment(const msg::Alignment& s) override;
   void onPeerLeft(const std::string& peer) override;
   void onGeometryRequest(const msg::GeometryRequest& s);
+  // A peer that started over without its state (a new incarnation).
+  void onPeerRestarted(const std::string& peer);
 
  private:
   // Paper §III-B: the room keyframes of rooms that grew, their descriptors to the broker and out.
@@ -65,6 +83,7 @@ class Session : public Inbox {
   // Our refined alignments out; peers' vertices into our map.
   void fusePeers(double now_s);
   std::vector<slam::PlaneLandmark> activePlanes() const;
+  void republish();
 
   const AgentConfig& config_;
   Transport& transport_;
@@ -75,6 +94,7 @@ class Session : public Inbox {
   broker::GraphBroker broker_;
   fusion::PeerFusion fusion_;
   double robot_time_s_ = 0.0;
+  bool played_ = false;  // a frame was played (or a saved state restored)
 };
 
 }  // namespace sgraphs::agent

@@ -56,6 +56,7 @@ class Transport {
   bool publish(const msg::Alignment& s) { return alignment_w_->write(s); }
 
   const dds::TrafficCounters& traffic() const { return traffic_; }
+  dds::TrafficCounters& traffic() { return traffic_; }
   const dds::RejectCounters& rejected() const { return rejected_; }
   std::uint64_t refusedParticipants() const { return participant_->refusedParticipants(); }
 

@@ -38,8 +38,13 @@ class AlignmentGraph {
   // Every agent reachable from `self`, with its chain (self excluded).
   std::map<std::string, AlignmentChain> reachable(const std::string& self) const;
 
+  // Every estimate, keyed (from, to) (an agent's saved state).
+  using Estimates = std::map<std::pair<std::string, std::string>, PoseWithCovariance>;
+  const Estimates& state() const { return estimates_; }
+  void restore(Estimates estimates) { estimates_ = std::move(estimates); }
+
  private:
-  std::map<std::pair<std::string, std::string>, PoseWithCovariance> estimates_;
+  Estimates estimates_;
 };
 
 }  // namespace sgraphs::fusion

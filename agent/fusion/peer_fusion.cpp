@@ -51,6 +51,30 @@ void PeerFusion::peerLeft(const std::string& peer, double now_s) {
   link.left_s = now_s;
 }
 
+PeerFusion::State PeerFusion::state() const {
+  return {store_.state(), graph_.state(), imports_.state(), peers_, map_version_, dropped_alignments_};
+}
+
+void PeerFusion::restore(State state) {
+  store_.restore(std::move(state.store));
+  graph_.restore(std::move(state.graph));
+  imports_.restore(std::move(state.imports));
+  peers_ = std::move(state.peers);
+  map_version_ = state.map_version;
+  dropped_alignments_ = state.dropped_alignments;
+  refined_from_.clear();
+  imported_from_.clear();
+}
+
+std::pair<std::size_t, std::size_t> PeerFusion::peerVertices() const {
+  std::pair<std::size_t, std::size_t> n{0, 0};
+  for (const auto& [name, vertices] : store_.state()) {
+    n.first += vertices.rooms.size();
+    n.second += vertices.planes.size();
+  }
+  return n;
+}
+
 std::vector<std::string> PeerFusion::linkedPeers() const {
   std::vector<std::string> out;
   for (const auto& [name, peer] : peers_) {

@@ -78,6 +78,25 @@ class PeerFusion {
   const AlignmentGraph& graph() const { return graph_; }
   std::uint64_t droppedAlignments() const { return dropped_alignments_; }
 
+  // The peer started over without its state: its vertex ids and revisions begin again. Its
+  // link, its alignment and what we imported of it stay (its map frame is the same).
+  void peerRestarted(const std::string& peer) { store_.peerRestarted(peer); }
+
+  // Everything it holds, to save an agent's state. Restored, refinements and imports are
+  // recomputed once from it (their results are deterministic).
+  struct State {
+    std::map<std::string, PeerStore::Vertices> store;
+    AlignmentGraph::Estimates graph;
+    PeerImports::State imports;
+    std::map<std::string, PeerLink> peers;
+    std::uint64_t map_version = 0;
+    std::uint64_t dropped_alignments = 0;
+  };
+  State state() const;
+  void restore(State state);
+  // Peer vertices held (rooms, planes) over every peer.
+  std::pair<std::size_t, std::size_t> peerVertices() const;
+
  private:
   // What a refinement or an import of one peer was computed from.
   struct Inputs {

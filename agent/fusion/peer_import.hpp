@@ -46,11 +46,22 @@ class PeerImports {
   // The peer's vertices that are ours too, under its last import (empty if never imported).
   const PeerAssociations& associations(const std::string& peer) const;
 
- private:
   struct PeerImport {
     PeerAssociations associations;
     std::vector<slam::PlaneLandmark> planes;  // its walls new to us, in our frame
   };
+  // Everything imported (an agent's saved state).
+  struct State {
+    std::map<PeerRoomKey, ImportedRoom> rooms;
+    std::map<std::string, PeerImport> peers;
+  };
+  State state() const { return {rooms_, peers_}; }
+  void restore(State state) {
+    rooms_ = std::move(state.rooms);
+    peers_ = std::move(state.peers);
+  }
+
+ private:
   // A room new to us that another peer's map also holds (the first such import), if any.
   PeerRoomKey sameAs(const std::string& peer, const slam::Room& room) const;
 

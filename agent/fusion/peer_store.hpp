@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "agent/slam/graph_types.hpp"
@@ -30,12 +32,21 @@ class PeerStore {
   // Vertices kept so far from this peer (0 for an unknown peer).
   std::uint64_t changes(const std::string& peer) const;
 
- private:
+  // The peer started over without its saved state (a new incarnation): its ids and revisions
+  // begin again, so the next vertex of each id replaces the held one whatever its revision.
+  void peerRestarted(const std::string& peer);
+
   struct Vertices {
     std::map<int, slam::Room> rooms;
     std::map<int, slam::PlaneLandmark> planes;
     std::uint64_t changes = 0;
+    std::set<int> renewed_rooms, renewed_planes;  // ids whose next revision replaces any
   };
+  // Everything held, by peer (an agent's saved state).
+  const std::map<std::string, Vertices>& state() const { return peers_; }
+  void restore(std::map<std::string, Vertices> peers) { peers_ = std::move(peers); }
+
+ private:
   std::map<std::string, Vertices> peers_;
 };
 

@@ -11,6 +11,7 @@ add_library(sgraphs_slam
   room_mapper.cpp
   backend.cpp
   sgraph.cpp
+  sgraph_state.cpp
   outputs.cpp)
 target_include_directories(sgraphs_slam PUBLIC ${PROJECT_SOURCE_DIR})
 # sgraphs_registration provides voxelDownsample (one voxel grid for the whole project).

@@ -16,6 +16,9 @@ class Keyframer {
   // the caller then makes it a keyframe and reports that with accept().
   bool isKeyframe(const Isometry3& T_odom_sensor) const;
   void accept(const Isometry3& T_odom_sensor) { last_ = T_odom_sensor; }
+  // The pose of the last keyframe accepted (saved and restored with the agent's state).
+  const std::optional<Isometry3>& last() const { return last_; }
+  void restore(const std::optional<Isometry3>& last) { last_ = last; }
 
  private:
   KeyframerConfig config_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace sgraphs::slam {
 namespace {
@@ -93,6 +94,14 @@ void RoomMapper::update(std::vector<Room> detections) {
   }
   std::sort(active_.begin(), active_.end(),
             [](const Room& a, const Room& b) { return a.id < b.id; });
+}
+
+void RoomMapper::restore(State state) {
+  known_ = std::move(state.known);
+  updates_ = std::move(state.updates);
+  last_seen_ = std::move(state.last_seen);
+  update_count_ = state.update_count;
+  active_ = std::move(state.active);
 }
 
 }  // namespace sgraphs::slam

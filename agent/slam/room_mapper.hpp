@@ -24,6 +24,17 @@ class RoomMapper {
   const std::vector<Room>& rooms() const { return active_; }
   std::vector<Room>& mutableRooms() { return active_; }
 
+  // Everything it remembers, to save and restore an agent's state.
+  struct State {
+    std::vector<Room> known;
+    std::vector<int> updates;
+    std::vector<long> last_seen;
+    long update_count = 0;
+    std::vector<Room> active;
+  };
+  State state() const { return {known_, updates_, last_seen_, update_count_, active_}; }
+  void restore(State state);
+
  private:
   RoomMapperConfig config_;
   bool conflicts(const Room& kept, const std::vector<Room>& rooms) const;

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,19 @@ struct StageTimings {
   int keyframes = 0, optimisations = 0;
 };
 
+// Everything the S-Graph holds, to save an agent's state and resume from it (sgraph_state.cpp).
+// An optimisation still running on the worker is not part of it.
+struct SGraphState {
+  std::vector<OdometrySample> odometry;
+  std::vector<Keyframe> keyframes;      // with their downsampled clouds
+  std::vector<PlaneLandmark> planes;
+  std::vector<PlaneObservation> observations;
+  Floor floor;
+  RoomMapper::State rooms;
+  std::optional<Isometry3> last_keyframe_odom;  // the keyframer's last accepted pose
+  StageTimings timings;
+};
+
 class SGraph {
  public:
   explicit SGraph(const SlamConfig& config, std::string agent = "");
@@ -77,6 +91,10 @@ class SGraph {
   const std::vector<Room>& rooms() const { return room_mapper_.rooms(); }
   const Floor& floor() const { return floor_; }
   const StageTimings& timings() const { return timings_; }
+
+  SGraphState state() const;
+  // Replaces the whole graph (before any keyframe was added: no optimisation is pending).
+  void restore(SGraphState state);
 
  private:
   Keyframe& createKeyframe(double stamp_s, const Isometry3& T_odom_sensor,

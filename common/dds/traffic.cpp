@@ -44,4 +44,14 @@ TrafficCounters::Totals TrafficCounters::total() const {
   return sum;
 }
 
+void TrafficCounters::add(const std::map<std::string, Totals>& counts) {
+  for (const auto& [name, t] : counts) {
+    TopicTraffic& topic = this->topic(name);
+    topic.samples_sent += t.samples_sent;
+    topic.bytes_sent += t.bytes_sent;
+    topic.samples_received += t.samples_received;
+    topic.bytes_received += t.bytes_received;
+  }
+}
+
 }  // namespace sgraphs::dds

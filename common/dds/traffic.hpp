@@ -46,6 +46,8 @@ class TrafficCounters {
   };
   std::map<std::string, Totals> snapshot() const;
   Totals total() const;
+  // Adds counts taken before (a restarted agent's counters go on).
+  void add(const std::map<std::string, Totals>& counts);
 
  private:
   mutable std::mutex mutex_;

@@ -8,6 +8,12 @@ if(TARGET sgraphs-agent)
                    LIBS sgraphs_launch nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
   target_include_directories(bandwidth_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(bandwidth_integration_tests sgraphs-agent)
+  # agent.state_dir: SIGKILL and resume against a fault-free run (two construction_site runs at
+  # rate 4, about 2 x 50 s of wall time).
+  sgraphs_add_test(restart_integration_tests SOURCES restart_test.cpp
+                   LIBS sgraphs_launch nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
+  target_include_directories(restart_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(restart_integration_tests sgraphs-agent)
 endif()
 
 # Whole scenarios through scripts/demo (no setup, replay 8x): the multi-robot figures from
