@@ -29,6 +29,7 @@ import sys
 MAX_OFFSET_M = 0.02
 MAX_ANGLE_DEG = 0.2
 MIN_ROOM_SEPARATION_M = 0.5
+MAX_PAIR_M = 1.0  # a room or wall this far from any of the other run's has no counterpart
 # The walls of a peer that left are at the revision it last sent; the reference holds the later
 # revisions its own optimisation made of them, so they are compared this much more loosely.
 LEFT_PEER_WALL_FACTOR = 2.5
@@ -76,11 +77,11 @@ def plane_offset(ref, run):
     return abs((dot(run["n"], c) + run["d"]) - (dot(ref["n"], c) + ref["d"]))
 
 
-def greedy_match(ref_items, run_items, cost):
+def greedy_match(ref_items, run_items, cost, max_cost=math.inf):
     """Pairs each reference item with the cheapest unused run item: [(ref, run or None)]."""
     used, pairs = set(), []
     for r in ref_items:
-        best, best_cost = None, math.inf
+        best, best_cost = None, max_cost
         for i, x in enumerate(run_items):
             if i in used:
                 continue
@@ -121,14 +122,18 @@ def compare_rooms(robot, source, ref, run, subset, failures, figures):
         if not run:
             failures.append(f"{robot}: no room of {source} kept")
         # Every room kept from a peer that left must be one of the reference's.
-        pairs = [(r, x) for x, r in greedy_match(run, ref, lambda a, b: norm(sub(a["centre"], b["centre"])))]
+        pairs = [(r, x) for x, r in greedy_match(run, ref, lambda a, b: norm(sub(a["centre"], b["centre"])),
+                                                 MAX_PAIR_M)]
     else:
         if len(run) != len(ref):
             failures.append(f"{robot}: {len(run)} rooms of {source}, the reference has {len(ref)}")
-        pairs = greedy_match(ref, run, lambda a, b: norm(sub(a["centre"], b["centre"])))
+        pairs = greedy_match(ref, run, lambda a, b: norm(sub(a["centre"], b["centre"])), MAX_PAIR_M)
     worst = 0.0
     for r, x in pairs:
         if r is None or x is None:
+            missing = r if r is not None else x
+            failures.append(f"{robot}: room {missing['id']} of {source} has no counterpart within {MAX_PAIR_M} m "
+                            f"({'missing from the run' if r is not None else 'not in the reference'})")
             continue
         d = norm(sub(r["centre"], x["centre"]))
         worst = max(worst, d)
@@ -145,19 +150,21 @@ def compare_planes(robot, source, ref, run, subset, failures, figures):
         return (angle_deg(a["n"], b["n"]) / MAX_ANGLE_DEG + plane_offset(a, b) / MAX_OFFSET_M +
                 norm(sub(plane_centre(a), plane_centre(b))))
 
+    max_cost = 10.0 / MAX_ANGLE_DEG + MAX_PAIR_M / MAX_OFFSET_M + MAX_PAIR_M  # 10 deg, 1 m apart
     if subset:
-        pairs = [(r, x) for x, r in greedy_match(run, ref, lambda a, b: cost(b, a))]
+        pairs = [(r, x) for x, r in greedy_match(run, ref, lambda a, b: cost(b, a), max_cost)]
     else:
         if len(run) != len(ref):
             failures.append(f"{robot}: {len(run)} planes of {source}, the reference has {len(ref)}")
-        pairs = greedy_match(ref, run, cost)
+        pairs = greedy_match(ref, run, cost, max_cost)
     max_m, max_deg = (MAX_OFFSET_M, MAX_ANGLE_DEG) if not subset else \
         (LEFT_PEER_WALL_FACTOR * MAX_OFFSET_M, LEFT_PEER_WALL_FACTOR * MAX_ANGLE_DEG)
     worst_m = worst_deg = 0.0
     for r, x in pairs:
-        if r is None or x is None or r["kind"] != x["kind"]:
-            if r is not None and x is not None:
-                failures.append(f"{robot}: plane {x['id']} of {source} has no counterpart of its kind")
+        if r is None or x is None:
+            missing = r if r is not None else x
+            failures.append(f"{robot}: plane {missing['id']} of {source} has no counterpart "
+                            f"({'missing from the run' if r is not None else 'not in the reference'})")
             continue
         offset = plane_offset(r, x)
         angle = angle_deg(r["n"], x["n"])

@@ -8,10 +8,13 @@ sgf-<pid>), DDS on the namespace's eth0, shared memory off, replaying on one sha
   reference     no fault: the run every other mode is compared with (judged against ground
                 truth by check_run.py: alignment within 5 cm / 0.5 deg, every room in both maps)
   kill_restart  SIGKILL of b once both are aligned (robot time >= 50 s), restart 10 s later
-                with the same agent.state_dir
+                with the same agent.state_dir; its replay goes on from the last frame saved (on
+                its own clock: the robot stood still while it rebooted; on the shared clock the
+                frames gone by would be skipped, and what they saw missing from its map)
   link_down     b's link down for 20 s once both are aligned, then up
   packet_loss   10 % of the UDP packets dropped each way on every host's link, the whole run
-                (dds.max_message_bytes 1400, as on a lossy robot link)
+                (dds.max_message_bytes 1400 and dds.liveliness_lease_s 5, as on a lossy
+                robot link)
   late_joiner   b started only after a's input has ended (a lingers for b's whole run)
   peer_leaves   b killed for good (SIGKILL) once both are aligned; a maps on to the end
 Then compare_runs.py: each final map matches the reference's (rooms, room centres and walls
@@ -39,6 +42,7 @@ KILL_RESTART_DELAY_S = 10.0
 LINK_DOWN_S = 20.0
 LOSS_PCT = 10
 LOSSY_MESSAGE_BYTES = 1400
+LOSSY_LEASE_S = 5.0  # at 2 s, two status samples lost in a row (~4 % at 19 % end-to-end loss) cut a peer off
 LINGER_S = 10.0              # after its input, an agent serves peers this long (every mode)
 START_DELAY_S = 3.0          # robot time 0 is this long after the agents are started
 WAIT_MARGIN_S = 120.0        # slack on every bounded wait beyond the replay's own length
@@ -85,11 +89,13 @@ class Fabric:
         self.netns("up", str(hosts))
 
     def start(self, robot, start_unix_s, extra=()):
+        """start_unix_s: robot time 0 of the shared replay clock; None = the agent's own clock."""
         ns = self.netns("ns", str(ROBOTS.index(robot) + 1), capture=True)
         out = self.args.out
         sets = [f"agent.name={robot}", "dds.interfaces=[eth0]", "input.type=sim",
                 "input.scenario=construction_site", f"input.seed={self.args.seed}", f"input.robot={robot}",
-                f"input.rate={self.args.rate}", f"input.start_unix_s={start_unix_s:.3f}",
+                f"input.rate={self.args.rate}",
+                *([f"input.start_unix_s={start_unix_s:.3f}"] if start_unix_s is not None else []),
                 f"agent.linger_s={LINGER_S}", f"dds.domain_id={self.args.domain}", "dds.shared_memory=false",
                 f"output.dir={out}/{robot}", f"log.file={out}/{robot}/agent.log", *extra]
         command = ["ip", "netns", "exec", ns, os.path.join(self.args.bin, "sgraphs-agent")]
@@ -222,7 +228,8 @@ def scenario(mode, args, fabric, world_dir, timings):
     state_b = [f"agent.state_dir={out}/state_b"] if mode == "kill_restart" else []
     # On a lossy link samples go as MTU-sized fragments (dds.max_message_bytes), so that one lost
     # packet costs one fragment's repair, not the whole sample's.
-    lossy = [f"dds.max_message_bytes={LOSSY_MESSAGE_BYTES}"] if mode == "packet_loss" else []
+    lossy = [f"dds.max_message_bytes={LOSSY_MESSAGE_BYTES}", f"dds.liveliness_lease_s={LOSSY_LEASE_S}"] \
+        if mode == "packet_loss" else []
     if mode == "late_joiner":
         # a lingers long enough to serve b through b's whole run (its own replay clock).
         linger_a = motion_s(world_dir, "b") / args.rate + START_DELAY_S + 2 * LINGER_S
@@ -234,8 +241,11 @@ def scenario(mode, args, fabric, world_dir, timings):
         log(mode, f"b started {fault['a_input_ended_unix_s'] - start:.1f} s after a (a's input over)")
         deadline = time.time() + linger_a + WAIT_MARGIN_S
     else:
+        # After a restart b's replay goes on from where it stopped (the robot was still while
+        # it rebooted), so a serves it for the time it was down as well.
+        linger_a = [f"agent.linger_s={LINGER_S + 2 * KILL_RESTART_DELAY_S}"] if mode == "kill_restart" else []
         for robot in ROBOTS:
-            fabric.start(robot, start, lossy + (state_b if robot == "b" else []))
+            fabric.start(robot, start, lossy + (state_b if robot == "b" else linger_a))
     if mode in ("kill_restart", "link_down", "peer_leaves"):
         wait_for("both agents aligned", aligned(out), deadline, fabric)
         fault["at_robot_time_s"] = stats(out, "b").get("robot_time_s")
@@ -246,7 +256,7 @@ def scenario(mode, args, fabric, world_dir, timings):
         log(mode, f"b killed (SIGKILL) at robot time {fault['at_robot_time_s']:.1f} s; restart in "
                   f"{KILL_RESTART_DELAY_S:.0f} s")
         time.sleep(KILL_RESTART_DELAY_S)
-        fabric.start("b", start, state_b)
+        fabric.start("b", None, state_b)
     if mode == "link_down":
         fabric.netns("link", "down", "2")
         fault["down_unix_s"] = time.time()
