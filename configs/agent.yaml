@@ -30,7 +30,7 @@ dds:
   interfaces: [127.0.0.1]         # addresses or interface names DDS may use; nothing else is touched
   liveliness_lease_s: 2.0         # a silent peer is dropped after this long (s)
   bulk_bytes_per_s: 4000000.0     # flow controller rate of room geometry (bytes/s)
-  max_message_bytes: 65500        # largest UDP datagram; 1400 on lossy links: samples go as MTU-sized fragments
+  max_message_bytes: 65500        # largest UDP datagram; 8000 on lossy links: big samples go as fragments
   max_instances: 20000            # rooms / planes per keyed topic (Fast DDS' default of 10 drops writes)
   user_multicast: ""              # "" = user data unicast per reader; "239.255.0.2" = one multicast send
 

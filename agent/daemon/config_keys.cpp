@@ -104,7 +104,7 @@ Keys agentKeys(AgentConfig& c) {
       {"dds.bulk_bytes_per_s", &c.dds.bulk_bytes_per_s, above(0),
        "flow controller rate of room geometry (bytes/s)"},
       {"dds.max_message_bytes", &c.dds.max_message_bytes, within(1000, 65500),
-       "largest UDP datagram; 1400 on lossy links: samples go as MTU-sized fragments"},
+       "largest UDP datagram; 8000 on lossy links: big samples go as fragments"},
       {"dds.max_instances", &c.dds.max_instances, above(0),
        "rooms / planes per keyed topic (Fast DDS' default of 10 drops writes)"},
       {"dds.user_multicast", &c.dds.user_multicast, anyValue(),

@@ -21,7 +21,8 @@ struct DdsConfig {
   // Largest RTPS datagram (UDPv4 maxMessageSize). A bigger sample is sent as DATA_FRAGs of
   // about this size, each repaired on its own. At the default a 30 KB room geometry is one
   // datagram of ~22 IP fragments, all lost if one is: on a link losing 10 % each way it
-  // practically never arrives; 1400 (one Ethernet/Wi-Fi frame) makes it arrive.
+  // practically never arrives. 8000 makes it arrive (docs: README, fault tests); 1400 ended
+  // Fast DDS 2.9.1 with an assertion in DataReaderHistory::update_instance_nts.
   std::uint32_t max_message_bytes = 65500;
   std::uint32_t max_instances = 20000;               // per keyed state topic (rooms, planes)
   std::string user_multicast;                        // "" = user data unicast to each reader;

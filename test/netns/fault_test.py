@@ -13,7 +13,7 @@ sgf-<pid>), DDS on the namespace's eth0, shared memory off, replaying on one sha
                 frames gone by would be skipped, and what they saw missing from its map)
   link_down     b's link down for 20 s once both are aligned, then up
   packet_loss   10 % of the UDP packets dropped each way on every host's link, the whole run
-                (dds.max_message_bytes 1400 and dds.liveliness_lease_s 5, as on a lossy
+                (dds.max_message_bytes 8000 and dds.liveliness_lease_s 5, as on a lossy
                 robot link)
   late_joiner   b started only after a's input has ended (a lingers for b's whole run)
   peer_leaves   b killed for good (SIGKILL) once both are aligned; a maps on to the end
@@ -41,7 +41,7 @@ ALIGNED_ROBOT_TIME_S = 50.0  # a fault starts once both agents hold each other a
 KILL_RESTART_DELAY_S = 10.0
 LINK_DOWN_S = 20.0
 LOSS_PCT = 10
-LOSSY_MESSAGE_BYTES = 1400
+LOSSY_MESSAGE_BYTES = 8000
 LOSSY_LEASE_S = 5.0  # at 2 s, two status samples lost in a row (~4 % at 19 % end-to-end loss) cut a peer off
 LINGER_S = 10.0              # after its input, an agent serves peers this long (every mode)
 START_DELAY_S = 3.0          # robot time 0 is this long after the agents are started
@@ -226,7 +226,7 @@ def scenario(mode, args, fabric, world_dir, timings):
     start = time.time() + START_DELAY_S
     fault = {}
     state_b = [f"agent.state_dir={out}/state_b"] if mode == "kill_restart" else []
-    # On a lossy link samples go as MTU-sized fragments (dds.max_message_bytes), so that one lost
+    # On a lossy link big samples go as 8 KB fragments (dds.max_message_bytes), so that one lost
     # packet costs one fragment's repair, not the whole sample's.
     lossy = [f"dds.max_message_bytes={LOSSY_MESSAGE_BYTES}", f"dds.liveliness_lease_s={LOSSY_LEASE_S}"] \
         if mode == "packet_loss" else []
