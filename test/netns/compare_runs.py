@@ -117,24 +117,31 @@ def transform_difference(a, b):
     return norm(t), math.degrees(math.acos(max(-1.0, min(1.0, (trace - 1.0) / 2.0))))
 
 
-def compare_rooms(robot, source, ref, run, subset, failures, figures):
+def pair_up(robot, layer, source, ref, run, subset, cost, max_cost, failures):
+    """Matched (reference, run) pairs of one layer ("room", "plane") of one source agent; counts that
+    differ and items with no counterpart are failures. With `subset` every run item needs a
+    reference one, not the other way round."""
     if subset:
-        if not run:
-            failures.append(f"{robot}: no room of {source} kept")
-        # Every room kept from a peer that left must be one of the reference's.
-        pairs = [(r, x) for x, r in greedy_match(run, ref, lambda a, b: norm(sub(a["centre"], b["centre"])),
-                                                 MAX_PAIR_M)]
+        pairs = [(r, x) for x, r in greedy_match(run, ref, lambda a, b: cost(b, a), max_cost)]
     else:
         if len(run) != len(ref):
-            failures.append(f"{robot}: {len(run)} rooms of {source}, the reference has {len(ref)}")
-        pairs = greedy_match(ref, run, lambda a, b: norm(sub(a["centre"], b["centre"])), MAX_PAIR_M)
-    worst = 0.0
+            failures.append(f"{robot}: {len(run)} {layer}s of {source}, the reference has {len(ref)}")
+        pairs = greedy_match(ref, run, cost, max_cost)
     for r, x in pairs:
         if r is None or x is None:
             missing = r if r is not None else x
-            failures.append(f"{robot}: room {missing['id']} of {source} has no counterpart within {MAX_PAIR_M} m "
+            failures.append(f"{robot}: {layer} {missing['id']} of {source} has no counterpart "
                             f"({'missing from the run' if r is not None else 'not in the reference'})")
-            continue
+    return [(r, x) for r, x in pairs if r is not None and x is not None]
+
+
+def compare_rooms(robot, source, ref, run, subset, failures, figures):
+    if subset and not run:
+        failures.append(f"{robot}: no room of {source} kept")
+    pairs = pair_up(robot, "room", source, ref, run, subset, lambda a, b: norm(sub(a["centre"], b["centre"])),
+                    MAX_PAIR_M, failures)
+    worst = 0.0
+    for r, x in pairs:
         d = norm(sub(r["centre"], x["centre"]))
         worst = max(worst, d)
         if d > MAX_OFFSET_M or r["kind"] != x["kind"]:
@@ -151,21 +158,11 @@ def compare_planes(robot, source, ref, run, subset, failures, figures):
                 norm(sub(plane_centre(a), plane_centre(b))))
 
     max_cost = 10.0 / MAX_ANGLE_DEG + MAX_PAIR_M / MAX_OFFSET_M + MAX_PAIR_M  # 10 deg, 1 m apart
-    if subset:
-        pairs = [(r, x) for x, r in greedy_match(run, ref, lambda a, b: cost(b, a), max_cost)]
-    else:
-        if len(run) != len(ref):
-            failures.append(f"{robot}: {len(run)} planes of {source}, the reference has {len(ref)}")
-        pairs = greedy_match(ref, run, cost, max_cost)
+    pairs = pair_up(robot, "plane", source, ref, run, subset, cost, max_cost, failures)
     max_m, max_deg = (MAX_OFFSET_M, MAX_ANGLE_DEG) if not subset else \
         (LEFT_PEER_WALL_FACTOR * MAX_OFFSET_M, LEFT_PEER_WALL_FACTOR * MAX_ANGLE_DEG)
     worst_m = worst_deg = 0.0
     for r, x in pairs:
-        if r is None or x is None:
-            missing = r if r is not None else x
-            failures.append(f"{robot}: plane {missing['id']} of {source} has no counterpart "
-                            f"({'missing from the run' if r is not None else 'not in the reference'})")
-            continue
         offset = plane_offset(r, x)
         angle = angle_deg(r["n"], x["n"])
         worst_m, worst_deg = max(worst_m, offset), max(worst_deg, angle)
