@@ -1,7 +1,8 @@
 # Deployment tests. Deploy.Netns.*, Deploy.Fault.* and Deploy.Compose need root: construction_site
 # across network namespaces (scripts/netns, scripts/launch_lan; faults injected by fault_test.py)
-# and in docker compose containers (scripts/compose_test, which installs and starts what it needs). Each removes what it made
-# (namespaces, containers, networks, the dockerd it started), also when it fails.
+# and in docker compose containers (scripts/compose_test, which installs and starts what it
+# needs). Each removes what it made (namespaces, containers, networks, the dockerd it started),
+# also when it fails.
 if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim)
   set(domain 181)
   foreach(mode multicast peers discovery)
