@@ -8,6 +8,8 @@ agent:
   linger_s: -1.0                  # after the input ends, serve peers this long (s), then exit; < 0 = until signalled
   status_period_s: 1.0            # AgentStatus period (s)
   stats_period_s: 2.0             # stats.json rewrite period (s)
+  state_dir: ""                   # save the agent's state here and resume from it on start (docs/ARCHITECTURE.md); "" = off
+  state_period_s: 2.0             # state save period (wall s)
 
 input:
   type: none                      # none (bare peer) | sim | dataset
@@ -28,6 +30,7 @@ dds:
   interfaces: [127.0.0.1]         # addresses or interface names DDS may use; nothing else is touched
   liveliness_lease_s: 2.0         # a silent peer is dropped after this long (s)
   bulk_bytes_per_s: 4000000.0     # flow controller rate of room geometry (bytes/s)
+  max_message_bytes: 65500        # largest UDP datagram; 8000 on lossy links: big samples go as fragments
   max_instances: 20000            # rooms / planes per keyed topic (Fast DDS' default of 10 drops writes)
   user_multicast: ""              # "" = user data unicast per reader; "239.255.0.2" = one multicast send
 
