@@ -18,6 +18,14 @@ ScanContextLimits limitsOf(const BrokerConfig& c) {
   return limits;
 }
 
+// Two revisions of a peer's room that describe it identically.
+bool sameRoomLook(const PeerRoomDescriptor& a, const PeerRoomDescriptor& b) {
+  return a.kind == b.kind && a.size_m == b.size_m && a.T_map_room.matrix() == b.T_map_room.matrix() &&
+         a.descriptor.rings == b.descriptor.rings && a.descriptor.sectors == b.descriptor.sectors &&
+         a.descriptor.max_radius_m == b.descriptor.max_radius_m && a.descriptor.scale_m == b.descriptor.scale_m &&
+         a.descriptor.cells == b.descriptor.cells;
+}
+
 }  // namespace
 
 GraphBroker::GraphBroker(BrokerConfig config) : config_(std::move(config)) {}
@@ -100,6 +108,13 @@ bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
     const bool renewed = it->second.renewed;
     if (d.revision < it->second.descriptor.revision && !renewed) return dropSample("descriptor_stale");
     if (d.revision == it->second.descriptor.revision && !renewed) return true;  // re-delivery
+    if (sameRoomLook(d, it->second.descriptor)) {
+      // A new revision of what we hold (a restarted peer publishing again): nothing to redo.
+      it->second.descriptor.revision = d.revision;
+      it->second.descriptor.stamp_s = d.stamp_s;
+      it->second.renewed = false;
+      return true;
+    }
     forgetPeerRoom(peer, d.room_id);
   }
   ++stats_.descriptors_received;

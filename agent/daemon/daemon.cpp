@@ -177,6 +177,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
     if (session_ && now >= next_broker) {
       if (config_.input.rate > 0.0) session_->clockAt(replayClock());
       session_->brokerRound(session_->robotTime());
+      if (session_->takeMilestone()) saveState();
       next_broker = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(config_.publish.broker_period_s));
     }

@@ -50,9 +50,6 @@ class Publisher {
   };
   State state() const { return {descriptors_, sent_planes_, sent_rooms_, first_sent_s_}; }
   void restore(State state);
-  // The latest vertices sent, by id (republished into a restarted agent's fresh writers).
-  const std::map<int, slam::PlaneLandmark>& sentPlanes() const { return sent_planes_; }
-  const std::map<int, slam::Room>& sentRooms() const { return sent_rooms_; }
 
  private:
   PublishSection config_;

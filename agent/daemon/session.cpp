@@ -15,6 +15,19 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
+// The saved state lags the process that saved it by up to one save period: what that process
+// published since carried revisions the state does not know. Every revision counter a peer
+// checks jumps by this much on resume, so that ours stay above anything sent before the crash.
+constexpr int kResumeRevisionJump = 1 << 16;
+
+void advanceRevisions(SessionState& s, int by) {
+  for (auto& plane : s.sgraph.planes) plane.revision += by;
+  for (auto& room : s.sgraph.rooms.known) room.revision += by;
+  for (auto& room : s.sgraph.rooms.active) room.revision += by;
+  for (auto& [id, d] : s.publisher.descriptors) d.revision += static_cast<std::uint32_t>(by);
+  for (auto& [id, own] : s.broker.own) own.room.revision += static_cast<std::uint32_t>(by);
+}
+
 broker::BrokerConfig brokerConfig(const AgentConfig& config) {
   broker::BrokerConfig c = config.broker;
   c.self_agent = config.agent.name;
@@ -71,6 +84,7 @@ SessionState Session::state() const {
 }
 
 std::uint64_t Session::restore(SessionState s, std::optional<double> due_s) {
+  advanceRevisions(s, kResumeRevisionJump);
   sgraph_->restore(std::move(s.sgraph));
   publisher_.restore(std::move(s.publisher));
   if (!broker_.restore(s.broker)) {
@@ -100,8 +114,12 @@ void Session::republish() {
   for (const auto& room : sgraph_->rooms()) {
     if (const auto descriptor = broker_.ownDescriptor(room.id)) transport_.publish(wire::toMsg(*descriptor, descriptor->stamp_s));
   }
-  for (const auto& [id, plane] : publisher_.sentPlanes()) transport_.publish(wire::toMsg(plane, self, robot_time_s_));
-  for (const auto& [id, room] : publisher_.sentRooms()) transport_.publish(wire::toMsg(room, self, robot_time_s_));
+  for (const auto& plane : sgraph_->planes()) {
+    if (plane.active() && transport_.publish(wire::toMsg(plane, self, robot_time_s_))) publisher_.sent(plane);
+  }
+  for (const auto& room : sgraph_->rooms()) {
+    if (transport_.publish(wire::toMsg(room, self, robot_time_s_))) publisher_.sent(room, robot_time_s_);
+  }
   for (const auto& [name, peer] : fusion_.peers()) {
     if (peer.own) transport_.publish(wire::toMsg(*peer.own));
   }
@@ -153,6 +171,7 @@ void Session::brokerRound(double now_s) {
   }
   for (const auto& alignment : out.alignments) {
     const bool first = !fusion_.peers().count(alignment.peer) || !fusion_.peers().at(alignment.peer).broker;
+    milestone_ = milestone_ || first;
     fusion_.addBrokerAlignment(alignment, now_s);
     const Vector3 t = alignment.T_self_peer.translation();
     spdlog::info("broker: alignment with {} {} (revision {}, {} room matches): t = ({:.2f}, {:.2f}, {:.2f}) m, "
@@ -193,6 +212,7 @@ void Session::fusePeers(double now_s) {
                  "t = ({:.3f}, {:.3f}, {:.3f}) m, yaw {:.2f} deg", a.peer, a.revision, peer.own_rooms_associated,
                  peer.own_walls_associated, t.x(), t.y(), t.z(), yawOf(a.T_self_peer) * kRadToDeg);
   }
+  milestone_ = milestone_ || !update.linked.empty();
   for (const auto& name : update.linked) {
     const fusion::AlignmentChain& chain = *fusion_.peers().at(name).chain;
     std::string via;

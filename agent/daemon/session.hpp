@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "agent/daemon/agent_state.hpp"
@@ -45,10 +46,13 @@ class Session : public Inbox {
   SessionState state() const;
   // Into a session that has played nothing yet: the saved graph, broker, fusion and publication
   // state, the input moved to the first frame not played. With `due_s` (the replay clock's
-  // robot time now), frames earlier than it are skipped: the returned count. Then everything
-  // we publish goes out again, at the revisions peers hold, so that the new DDS writers
-  // carry it for late joiners.
+  // robot time now), frames earlier than it are skipped: the returned count. Revisions jump
+  // above anything published since the save, then our descriptors, vertices and alignments go
+  // out again, so that the new DDS writers carry them for late joiners.
   std::uint64_t restore(SessionState state, std::optional<double> due_s);
+  // True once since the last call if a peer was aligned or linked for the first time (worth
+  // saving the state at once: the first alignment's time is a figure peers report).
+  bool takeMilestone() { return std::exchange(milestone_, false); }
   // Before the first frame the robot time follows the replay clock (a late start is not
   // robot time 0).
   void clockAt(double robot_time_s);
@@ -95,6 +99,7 @@ class Session : public Inbox {
   fusion::PeerFusion fusion_;
   double robot_time_s_ = 0.0;
   bool played_ = false;  // a frame was played (or a saved state restored)
+  bool milestone_ = false;
 };
 
 }  // namespace sgraphs::agent

@@ -1,6 +1,6 @@
 // agent.state_dir end to end on loopback: construction_site with two agents replaying at rate 4
 // on one shared clock, each saving its state. A fault-free run, then the same seed with agent b
-// SIGKILLed once it has aligned (~50 s of robot time) and restarted 10 s later from its state
+// SIGKILLed once it has aligned (about 45 s of robot time) and restarted 10 s later from its state
 // dir. b's final map must match the fault-free one: the same rooms, room centres and wall
 // planes within 2 cm and 0.2 deg, the same alignment within 2 cm and 0.2 deg, no vertex or
 // keyframe twice; its stats show the restart; a saw the same b go on (no stale samples).
@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <thread>
@@ -23,9 +24,16 @@ using namespace std::chrono_literals;
 using Json = nlohmann::json;
 
 constexpr double kRate = 4.0;
-constexpr double kKillAfterRobotS = 50.0;
+// b aligns at about 44 s. The 10 s down at rate 4 are 40 s of b's walk that it never plays
+// (the shared clock goes on); killed at 44-48 s it still walks 10 s or more of left_3 after the
+// restart. Killed after about 55 s, it would pass left_3 while down and never map it: a true loss
+// that the map comparison reports.
+constexpr double kKillAfterRobotS = 44.0;
 constexpr auto kDowntime = 10s;
 constexpr double kCentreM = 0.02, kPlaneM = 0.02, kPlaneDeg = 0.2;
+// A peer's room in our map is its vertex as last published: it lags the peer's final estimate
+// by up to publish.distance_m (2 cm) in each run.
+constexpr double kImportedM = kCentreM + 2 * 0.02;
 
 Json readJson(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -43,7 +51,9 @@ launch::FleetConfig fleetConfig(const std::filesystem::path& out, int domain) {
   config.replay.seed = 1;
   config.replay.rate = kRate;
   for (const std::string name : {"a", "b"}) {
-    config.agent_sets[name] = {"agent.state_dir=" + (out / name / "state").string(), "agent.stats_period_s=0.5"};
+    // A save every 0.5 s (2 s of robot time): the kill lands just after one.
+    config.agent_sets[name] = {"agent.state_dir=" + (out / name / "state").string(), "agent.stats_period_s=0.25",
+                               "agent.state_period_s=0.5"};
   }
   return config;
 }
@@ -66,18 +76,23 @@ double distance2d(const Json& a, const Json& b) {
   return std::hypot(a[0].get<double>() - b[0].get<double>(), a[1].get<double>() - b[1].get<double>());
 }
 
-// The map's planes by id.
-std::map<int, Json> planesById(const Json& map) {
-  std::map<int, Json> planes;
-  for (const Json& p : map["planes"]) planes[p["id"].get<int>()] = p;
+// The map's planes by (source agent, id): imported walls keep their owner's ids.
+using PlaneKey = std::pair<std::string, int>;
+std::map<PlaneKey, Json> planesById(const Json& map) {
+  std::map<PlaneKey, Json> planes;
+  for (const Json& p : map["planes"]) planes[{p["source_agent"].get<std::string>(), p["id"].get<int>()}] = p;
   return planes;
 }
 
-// Every room of `expected` (own and imported) is in `actual`, once, with its centre and walls.
+// Every room of `expected` (own and imported) is in `actual`, once, with its centre and walls:
+// own ones within 2 cm and 0.2 deg, imported ones within kImportedM and 0.2 deg.
 void expectSameRooms(const Json& expected, const Json& actual) {
+  const std::string self = expected["agent"].get<std::string>();
   const auto expected_planes = planesById(expected), actual_planes = planesById(actual);
   ASSERT_FALSE(expected["rooms"].empty());
   EXPECT_EQ(actual["rooms"].size(), expected["rooms"].size());
+  EXPECT_EQ(actual_planes.size(), actual["planes"].size()) << "a plane twice";
+  double worst_centre_m = 0.0, worst_wall_m = 0.0, worst_wall_deg = 0.0;
   for (const Json& room : expected["rooms"]) {
     const std::string what = room["source_agent"].get<std::string>() + " room " + std::to_string(room["id"].get<int>());
     const Json* match = nullptr;
@@ -90,23 +105,33 @@ void expectSameRooms(const Json& expected, const Json& actual) {
       }
     }
     ASSERT_EQ(near, 1) << what << ": not once in the resumed map";
-    EXPECT_LE(distance2d((*match)["centre"], room["centre"]), kCentreM) << what;
-    // Its walls: each within 2 cm and 0.2 deg of one of the matched room's walls.
+    const std::string source = room["source_agent"].get<std::string>();
+    const double tolerance_m = source == self ? kCentreM : kImportedM;
+    EXPECT_LE(distance2d((*match)["centre"], room["centre"]), tolerance_m) << what;
+    if (source == self) worst_centre_m = std::max(worst_centre_m, distance2d((*match)["centre"], room["centre"]));
+    // Its walls: each within the tolerance of one of the matched room's walls.
     for (const Json& id : room["planes"]) {
-      const auto wall = expected_planes.find(id.get<int>());
-      if (wall == expected_planes.end()) continue;  // an imported room's walls are the peer's ids
+      const auto wall = expected_planes.find({source, id.get<int>()});
+      if (wall == expected_planes.end()) continue;  // an imported wall that is one of ours
       bool found = false;
       for (const Json& other_id : (*match)["planes"]) {
-        const auto other = actual_planes.find(other_id.get<int>());
+        const auto other = actual_planes.find({source, other_id.get<int>()});
         if (other == actual_planes.end()) continue;
-        if (angleDeg(other->second["n"], wall->second["n"]) <= kPlaneDeg &&
-            std::abs(other->second["d"].get<double>() - wall->second["d"].get<double>()) <= kPlaneM) {
+        const double deg = angleDeg(other->second["n"], wall->second["n"]);
+        const double m = std::abs(other->second["d"].get<double>() - wall->second["d"].get<double>());
+        if (deg <= kPlaneDeg && m <= (source == self ? kPlaneM : kImportedM)) {
           found = true;
+          if (source == self) {
+            worst_wall_m = std::max(worst_wall_m, m);
+            worst_wall_deg = std::max(worst_wall_deg, deg);
+          }
         }
       }
       EXPECT_TRUE(found) << what << ": wall " << id << " n " << wall->second["n"] << " d " << wall->second["d"];
     }
   }
+  std::cout << self << ": " << expected["rooms"].size() << " rooms; own rooms: worst centre " << worst_centre_m
+            << " m, worst wall " << worst_wall_m << " m / " << worst_wall_deg << " deg\n";
 }
 
 void expectSameAlignment(const Json& expected, const Json& actual, const std::string& peer) {
@@ -123,6 +148,9 @@ void expectSameAlignment(const Json& expected, const Json& actual, const std::st
                               e["qz"].get<double>() * a["qz"].get<double>() +
                               e["qw"].get<double>() * a["qw"].get<double>());
   EXPECT_LE(2.0 * std::acos(std::min(1.0, dot)) * 180.0 / M_PI, 0.2) << peer;
+  std::cout << "alignment with " << peer << ": " << 2.0 * std::acos(std::min(1.0, dot)) * 180.0 / M_PI
+            << " deg, " << e["x"].get<double>() - a["x"].get<double>() << ", "
+            << e["y"].get<double>() - a["y"].get<double>() << " m apart\n";
 }
 
 // No keyframe twice: trajectory stamps strictly increasing.
@@ -161,12 +189,19 @@ TEST(Restart, AKilledAgentResumesFromItsStateAndEndsWithTheFaultFreeMap) {
   launch::Fleet faulty(fleetConfig(dir / "faulty", 221), {"a", "b"});
   ASSERT_TRUE(faulty.start(error)) << error;
   const auto b_dir = dir / "faulty" / "b";
-  // Killed once it has aligned with a, about 50 s of robot time in, with a state saved since.
+  // Killed once it has aligned with a, about 50 s of robot time in, just after a save (what
+  // happens between the last save and the crash is lost on top of the downtime).
+  auto saves = [&] {
+    const Json stats = readJson(b_dir / "stats.json");
+    return stats.contains("state") ? stats["state"].value("saves", 0) : 0;
+  };
+  int saves_seen = 0;
   ASSERT_TRUE(eventually(5min, [&] {
     const Json stats = readJson(b_dir / "stats.json");
-    return stats.value("robot_time_s", 0.0) >= kKillAfterRobotS && !stats.value("alignments", Json::array()).empty() &&
-           stats.contains("state") && stats["state"].value("saves", 0) > 0;
+    saves_seen = saves();
+    return stats.value("robot_time_s", 0.0) >= kKillAfterRobotS && !stats.value("alignments", Json::array()).empty();
   })) << "b did not align within its first " << kKillAfterRobotS << " s";
+  ASSERT_TRUE(eventually(1min, [&] { return saves() > saves_seen; }));
   const double killed_robot_s = readJson(b_dir / "stats.json").value("robot_time_s", 0.0);
   faulty.agent("b").kill();
   std::this_thread::sleep_for(kDowntime);
