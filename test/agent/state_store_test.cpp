@@ -276,6 +276,54 @@ TEST(BrokerState, RestoredBrokerGoesOnAsTheUninterruptedOne) {
       << "nothing validated twice";
 }
 
+// --- a peer that comes back ------------------------------------------------------------------
+
+// Started over without its state, a peer's revisions begin again: after peerRestarted its lower
+// revisions replace what we hold instead of being refused as stale.
+TEST(PeerRestart, ANewIncarnationsRevisionsReplaceTheHeldOnes) {
+  AlignedBrokers scene;
+  broker::PeerRoomDescriptor d = *scene.b.ownDescriptor(11);
+  d.revision = 7;
+  d.T_map_room.translation().x() += 0.5;  // a new look
+  ASSERT_TRUE(scene.a.onPeerDescriptor(d));
+  d.revision = 1;
+  d.T_map_room.translation().x() -= 0.5;
+  EXPECT_FALSE(scene.a.onPeerDescriptor(d));
+  EXPECT_EQ(scene.a.counters().at("descriptor_stale"), 1u);
+  scene.a.peerRestarted("b");
+  EXPECT_TRUE(scene.a.onPeerDescriptor(d));
+  EXPECT_EQ(scene.a.counters().at("descriptor_stale"), 1u);
+  EXPECT_EQ(scene.a.state().peers.at("b").rooms.at(11).descriptor.revision, 1u);
+
+  fusion::PeerStore store;
+  slam::Room room;
+  room.id = 3;
+  room.source_agent = "b";
+  room.revision = 9;
+  ASSERT_TRUE(store.add(room));
+  room.revision = 2;
+  EXPECT_FALSE(store.add(room));
+  store.peerRestarted("b");
+  EXPECT_TRUE(store.add(room));
+  room.revision = 1;
+  EXPECT_FALSE(store.add(room)) << "renewed once: then revisions go on as usual";
+}
+
+// A resumed peer publishes its rooms again under higher revisions: the same look only updates
+// the revision (no candidate examined or validated again).
+TEST(PeerRestart, AHigherRevisionWithTheSameLookRedoesNothing) {
+  AlignedBrokers scene;
+  const auto registrations = scene.a.stats().room_registrations;
+  broker::PeerRoomDescriptor d = *scene.b.ownDescriptor(11);
+  d.revision += 1 << 16;
+  ASSERT_TRUE(scene.a.onPeerDescriptor(d));
+  EXPECT_EQ(scene.a.state().peers.at("b").rooms.at(11).descriptor.revision, d.revision);
+  EXPECT_FALSE(scene.a.state().peers.at("b").candidates.empty());
+  for (int round = 0; round < 3; ++round) scene.a.step(2.0 + round);
+  EXPECT_EQ(scene.a.stats().room_registrations, registrations);
+  EXPECT_EQ(scene.a.alignment("b")->revision, 1u);
+}
+
 // --- refusals ------------------------------------------------------------------------------
 
 std::string loadError(const fs::path& dir, const StateIdentity& identity) {
