@@ -43,7 +43,8 @@ BrokerState GraphBroker::state() const {
 }
 
 bool GraphBroker::restore(const BrokerState& s) {
-  const ScanContextLimits limits{config_.descriptor.rings, config_.descriptor.sectors, ScanContextLimits{}.max_cell_m};
+  const ScanContextLimits limits{config_.descriptor.rings, config_.descriptor.sectors,
+                                 ScanContextLimits{}.max_cell_m};
   std::map<RoomId, OwnEntry> own;
   for (const auto& [id, saved] : s.own) {
     OwnEntry& e = own[id];
@@ -74,7 +75,8 @@ bool GraphBroker::restore(const BrokerState& s) {
         room.source = prepareRoomSource(cloud.points_room, config_.registration);
       }
     }
-    for (const auto& [pair, c] : saved.candidates) peer.candidates[pair] = Candidate{c.match, c.validated};
+    for (const auto& [pair, c] : saved.candidates)
+      peer.candidates[pair] = Candidate{c.match, c.validated};
     for (const RoomPair& pair : saved.examined) peer.examined[pair] = true;
     peer.hypotheses = saved.hypotheses;
     peer.hypotheses_changed = saved.hypotheses_changed;

@@ -17,22 +17,22 @@ namespace sgraphs::broker {
 
 struct BrokerStats {
   std::uint64_t descriptors_received = 0;
-  std::uint64_t candidates = 0;               // room pairs that passed the descriptor stage
+  std::uint64_t candidates = 0;  // room pairs that passed the descriptor stage
   std::uint64_t geometry_requests_sent = 0;
   std::uint64_t geometry_received = 0;
   std::uint64_t geometry_served = 0;
-  std::uint64_t geometry_reused = 0;          // new revisions served by geometry we held
-  std::uint64_t geometry_overheard = 0;       // answers to another agent's request, kept
-  std::uint64_t geometry_shared = 0;          // requests served by an answer already sent
-  std::uint64_t room_registrations = 0;       // VGICP runs (one per yaw hypothesis)
-  std::uint64_t hypotheses = 0;               // room matches that passed validation
+  std::uint64_t geometry_reused = 0;     // new revisions served by geometry we held
+  std::uint64_t geometry_overheard = 0;  // answers to another agent's request, kept
+  std::uint64_t geometry_shared = 0;     // requests served by an answer already sent
+  std::uint64_t room_registrations = 0;  // VGICP runs (one per yaw hypothesis)
+  std::uint64_t hypotheses = 0;          // room matches that passed validation
   std::uint64_t alignments_published = 0;
-  std::uint64_t alignment_conflicts = 0;      // later evidence disagreeing with a published one
+  std::uint64_t alignment_conflicts = 0;  // later evidence disagreeing with a published one
 };
 
 struct BrokerState {
   struct Own {
-    OwnRoom room;                     // points_room downsampled as registered
+    OwnRoom room;                      // points_room downsampled as registered
     Eigen::MatrixXd descriptor_cells;  // its Scan Context (built from the full room keyframe)
     double descriptor_radius_m = 0.0;
   };

@@ -20,10 +20,11 @@ ScanContextLimits limitsOf(const BrokerConfig& c) {
 
 // Two revisions of a peer's room that describe it identically.
 bool sameRoomLook(const PeerRoomDescriptor& a, const PeerRoomDescriptor& b) {
-  return a.kind == b.kind && a.size_m == b.size_m && a.T_map_room.matrix() == b.T_map_room.matrix() &&
+  return a.kind == b.kind && a.size_m == b.size_m &&
+         a.T_map_room.matrix() == b.T_map_room.matrix() &&
          a.descriptor.rings == b.descriptor.rings && a.descriptor.sectors == b.descriptor.sectors &&
-         a.descriptor.max_radius_m == b.descriptor.max_radius_m && a.descriptor.scale_m == b.descriptor.scale_m &&
-         a.descriptor.cells == b.descriptor.cells;
+         a.descriptor.max_radius_m == b.descriptor.max_radius_m &&
+         a.descriptor.scale_m == b.descriptor.scale_m && a.descriptor.cells == b.descriptor.cells;
 }
 
 }  // namespace
@@ -106,7 +107,8 @@ bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
   const auto it = peer.rooms.find(d.room_id);
   if (it != peer.rooms.end()) {
     const bool renewed = it->second.renewed;
-    if (d.revision < it->second.descriptor.revision && !renewed) return dropSample("descriptor_stale");
+    if (d.revision < it->second.descriptor.revision && !renewed)
+      return dropSample("descriptor_stale");
     if (d.revision == it->second.descriptor.revision && !renewed) return true;  // re-delivery
     if (sameRoomLook(d, it->second.descriptor)) {
       // A new revision of what we hold (a restarted peer publishing again): nothing to redo.
@@ -168,7 +170,8 @@ bool GraphBroker::onPeerGeometry(const RoomGeometry& g) {
   room.geometry = g.geometry;
   room.source = prepareRoomSource(decoded.points_room, config_.registration);
   room.has_geometry = true;
-  peer_it->second.geometry[g.room_id] = HeldGeometry{room.descriptor.stamp_s, room.geometry, room.source};
+  peer_it->second.geometry[g.room_id] =
+      HeldGeometry{room.descriptor.stamp_s, room.geometry, room.source};
   ++(room.requests_sent > 0 ? stats_.geometry_received : stats_.geometry_overheard);
   return true;
 }

@@ -8,7 +8,7 @@ agent:
   linger_s: -1.0                  # after the input ends, serve peers this long (s), then exit; < 0 = until signalled
   status_period_s: 1.0            # AgentStatus period (s)
   stats_period_s: 2.0             # stats.json rewrite period (s)
-  state_dir: ""                   # save the agent's state here and resume from it on start (docs/ARCHITECTURE.md); "" = off
+  state_dir: ""                   # save the state here, resume from it on start (docs/ARCHITECTURE.md); "" = off
   state_period_s: 2.0             # state save period (wall s)
 
 input:

@@ -25,10 +25,10 @@ struct StateIdentity {
   std::string scenario;  // input.type sim
   std::uint64_t seed = 0;
   std::string robot;
-  std::string path;      // input.type dataset
+  std::string path;  // input.type dataset
   bool operator==(const StateIdentity& o) const {
-    return agent == o.agent && input_type == o.input_type && scenario == o.scenario && seed == o.seed &&
-           robot == o.robot && path == o.path;
+    return agent == o.agent && input_type == o.input_type && scenario == o.scenario &&
+           seed == o.seed && robot == o.robot && path == o.path;
   }
 };
 StateIdentity identityOf(const AgentConfig& config);
@@ -36,7 +36,8 @@ StateIdentity identityOf(const AgentConfig& config);
 // One mapping session (Session::state / restore).
 struct SessionState {
   double robot_time_s = 0.0;
-  std::optional<std::uint64_t> next_frame;  // index of the first frame not played; none = input ended
+  std::optional<std::uint64_t>
+      next_frame;  // index of the first frame not played; none = input ended
   slam::SGraphState sgraph;
   Publisher::State publisher;
   broker::BrokerState broker;
@@ -45,8 +46,8 @@ struct SessionState {
 
 // One resume from a saved state, as stats.json reports it.
 struct RestartRecord {
-  double unix_s = 0.0;            // wall clock when it resumed
-  double state_age_s = 0.0;       // how long before that the state was saved
+  double unix_s = 0.0;       // wall clock when it resumed
+  double state_age_s = 0.0;  // how long before that the state was saved
   double saved_robot_time_s = 0.0;
   double resumed_robot_time_s = 0.0;  // robot time of the first frame left to play
   std::uint64_t frames_skipped = 0;   // input frames past on the replay clock, never played

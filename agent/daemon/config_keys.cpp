@@ -72,7 +72,7 @@ Keys agentKeys(AgentConfig& c) {
       {"agent.status_period_s", &c.agent.status_period_s, above(0), "AgentStatus period (s)"},
       {"agent.stats_period_s", &c.agent.stats_period_s, above(0), "stats.json rewrite period (s)"},
       {"agent.state_dir", &c.agent.state_dir, anyValue(),
-       "save the agent's state here and resume from it on start (docs/ARCHITECTURE.md); \"\" = off"},
+       "save the state here, resume from it on start (docs/ARCHITECTURE.md); \"\" = off"},
       {"agent.state_period_s", &c.agent.state_period_s, above(0), "state save period (wall s)"},
       {"input.type", &c.input.type, oneOf({"none", "sim", "dataset"}),
        "none (bare peer) | sim | dataset"},

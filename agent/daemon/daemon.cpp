@@ -75,7 +75,9 @@ double Daemon::unixNow() const {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-double Daemon::replayClock() const { return (unixNow() - clock_start_unix_s_) * config_.input.rate; }
+double Daemon::replayClock() const {
+  return (unixNow() - clock_start_unix_s_) * config_.input.rate;
+}
 
 // On the shared replay clock the input has gone on while we were down: its frames already past
 // are skipped. Without a shared clock (or as fast as possible) the input goes on from the first
@@ -88,7 +90,8 @@ void Daemon::resumeFromState() {
     return;
   }
   const bool shared_clock = config_.input.rate > 0.0 && config_.input.start_unix_s > 0.0;
-  const std::optional<double> due = shared_clock ? std::optional<double>(replayClock()) : std::nullopt;
+  const std::optional<double> due =
+      shared_clock ? std::optional<double>(replayClock()) : std::nullopt;
   RestartRecord record;
   record.unix_s = unixNow();
   record.state_age_s = record.unix_s - saved->saved_unix_s;
@@ -96,7 +99,8 @@ void Daemon::resumeFromState() {
   try {
     record.frames_skipped = session_->restore(std::move(saved->session), due);
   } catch (const std::exception& e) {
-    throw StateError("the saved state file '" + state_store_->statePath().string() + "': " + e.what());
+    throw StateError("the saved state file '" + state_store_->statePath().string() +
+                     "': " + e.what());
   }
   if (config_.input.rate > 0.0 && !shared_clock && !session_->ended()) {
     clock_start_unix_s_ = record.unix_s - session_->nextStamp() / config_.input.rate;
@@ -114,11 +118,13 @@ void Daemon::resumeFromState() {
   transport_->traffic().add(saved->traffic);
   restarts_ = std::move(saved->restarts);
   restarts_.push_back(record);
-  spdlog::info("resumed from {} (saved {:.1f} s ago at robot time {:.1f} s): {} keyframes, {} rooms, {} peer "
-               "rooms, {} peers aligned; {} frames skipped, going on at robot time {:.1f} s",
-               state_store_->statePath().string(), record.state_age_s, record.saved_robot_time_s, record.keyframes,
-               record.rooms, record.peer_rooms, record.alignments, record.frames_skipped,
-               record.resumed_robot_time_s);
+  spdlog::info(
+      "resumed from {} (saved {:.1f} s ago at robot time {:.1f} s): {} keyframes, {} rooms, {} "
+      "peer "
+      "rooms, {} peers aligned; {} frames skipped, going on at robot time {:.1f} s",
+      state_store_->statePath().string(), record.state_age_s, record.saved_robot_time_s,
+      record.keyframes, record.rooms, record.peer_rooms, record.alignments, record.frames_skipped,
+      record.resumed_robot_time_s);
 }
 
 void Daemon::saveState() {

@@ -59,8 +59,8 @@ class Daemon {
   std::set<std::string> geometry_requested_;  // peers whose first room we asked for
   double input_ended_s_ = -1.0;               // uptime at which the input ended; <0 = running
   double clock_start_unix_s_ = 0.0;           // wall-clock instant of robot time 0
-  std::unique_ptr<StateStore> state_store_;    // agent.state_dir set
-  std::vector<RestartRecord> restarts_;        // every resume of this agent, oldest first
+  std::unique_ptr<StateStore> state_store_;   // agent.state_dir set
+  std::vector<RestartRecord> restarts_;       // every resume of this agent, oldest first
   std::uint64_t state_saves_ = 0, state_save_failures_ = 0;
   double state_saved_unix_s_ = 0.0;
 };

@@ -1,5 +1,6 @@
 // Which peers are alive: joined on their first status, left when their liveliness is lost,
-// rejoined when they speak again (a restart without saved state shows as a new incarnation). Pure, single-threaded.
+// rejoined when they speak again (a restart without saved state shows as a new incarnation). Pure,
+// single-threaded.
 #pragma once
 
 #include <cstdint>

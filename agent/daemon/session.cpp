@@ -88,7 +88,8 @@ std::uint64_t Session::restore(SessionState s, std::optional<double> due_s) {
   sgraph_->restore(std::move(s.sgraph));
   publisher_.restore(std::move(s.publisher));
   if (!broker_.restore(s.broker)) {
-    throw std::runtime_error("the saved broker state does not decode under this configuration (broker.descriptor.*)");
+    throw std::runtime_error(
+        "the saved broker state does not decode under this configuration (broker.descriptor.*)");
   }
   fusion_.restore(std::move(s.fusion));
   fusion_.mapChanged();
@@ -112,13 +113,16 @@ void Session::clockAt(double robot_time_s) {
 void Session::republish() {
   const std::string& self = config_.agent.name;
   for (const auto& room : sgraph_->rooms()) {
-    if (const auto descriptor = broker_.ownDescriptor(room.id)) transport_.publish(wire::toMsg(*descriptor, descriptor->stamp_s));
+    if (const auto descriptor = broker_.ownDescriptor(room.id))
+      transport_.publish(wire::toMsg(*descriptor, descriptor->stamp_s));
   }
   for (const auto& plane : sgraph_->planes()) {
-    if (plane.active() && transport_.publish(wire::toMsg(plane, self, robot_time_s_))) publisher_.sent(plane);
+    if (plane.active() && transport_.publish(wire::toMsg(plane, self, robot_time_s_)))
+      publisher_.sent(plane);
   }
   for (const auto& room : sgraph_->rooms()) {
-    if (transport_.publish(wire::toMsg(room, self, robot_time_s_))) publisher_.sent(room, robot_time_s_);
+    if (transport_.publish(wire::toMsg(room, self, robot_time_s_)))
+      publisher_.sent(room, robot_time_s_);
   }
   for (const auto& [name, peer] : fusion_.peers()) {
     if (peer.own) transport_.publish(wire::toMsg(*peer.own));
@@ -269,8 +273,10 @@ void Session::onPeerLeft(const std::string& peer) {
 void Session::onPeerRestarted(const std::string& peer) {
   broker_.peerRestarted(peer);
   fusion_.peerRestarted(peer);
-  spdlog::info("peer {} started over without its state: its next vertices and descriptors replace ours of it",
-               peer);
+  spdlog::info(
+      "peer {} started over without its state: its next vertices and descriptors replace ours of "
+      "it",
+      peer);
 }
 
 void Session::onGeometryRequest(const msg::GeometryRequest& s) {

@@ -7,6 +7,8 @@
 // throws StateFormatError (the store turns it into an error naming the file).
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -19,9 +21,6 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 namespace sgraphs::agent::state {
 
@@ -201,7 +200,8 @@ class Reader {
   std::size_t count(std::size_t min_bytes) {
     std::uint64_t n = 0;
     get(n);
-    if (n > remaining() / min_bytes) throw StateFormatError("truncated (a count exceeds the bytes left)");
+    if (n > remaining() / min_bytes)
+      throw StateFormatError("truncated (a count exceeds the bytes left)");
     return static_cast<std::size_t>(n);
   }
   template <class T>

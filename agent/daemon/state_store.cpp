@@ -3,8 +3,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -104,7 +104,8 @@ std::string readFramed(const fs::path& path, std::uint32_t kind) {
   if (!in) throw StateError("cannot read the saved state file '" + path.string() + "'");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string what = "the saved state file '" + path.string() + "' ";
-  if (bytes.size() < kHeaderBytes || bytes.compare(0, sizeof(kMagic), kMagic, sizeof(kMagic)) != 0) {
+  if (bytes.size() < kHeaderBytes ||
+      bytes.compare(0, sizeof(kMagic), kMagic, sizeof(kMagic)) != 0) {
     throw StateError(what + "is not an agent state (no SGSTATE header)");
   }
   state::Reader header(bytes.data() + sizeof(kMagic), kHeaderBytes - sizeof(kMagic));
@@ -112,12 +113,13 @@ std::string readFramed(const fs::path& path, std::uint32_t kind) {
   std::uint64_t size = 0;
   header(version, file_kind, size, crc);
   if (version != kStateFormatVersion) {
-    throw StateError(what + "has format version " + std::to_string(version) + ", this agent reads " +
-                     std::to_string(kStateFormatVersion));
+    throw StateError(what + "has format version " + std::to_string(version) +
+                     ", this agent reads " + std::to_string(kStateFormatVersion));
   }
   if (file_kind != kind) throw StateError(what + "holds the wrong kind of record");
   if (bytes.size() - kHeaderBytes != size) {
-    throw StateError(what + "is truncated or overlong: " + std::to_string(bytes.size() - kHeaderBytes) +
+    throw StateError(what +
+                     "is truncated or overlong: " + std::to_string(bytes.size() - kHeaderBytes) +
                      " payload bytes, header says " + std::to_string(size));
   }
   std::string payload = bytes.substr(kHeaderBytes);
@@ -151,7 +153,8 @@ StateStore::StateStore(fs::path dir) : dir_(std::move(dir)), state_path_(dir_ / 
   std::error_code error;
   fs::create_directories(dir_ / "keyframes", error);
   if (error) {
-    throw StateError("agent.state_dir: cannot create '" + (dir_ / "keyframes").string() + "': " + error.message());
+    throw StateError("agent.state_dir: cannot create '" + (dir_ / "keyframes").string() +
+                     "': " + error.message());
   }
 }
 
@@ -170,13 +173,16 @@ std::optional<AgentState> StateStore::load(const StateIdentity& expected) {
     state::Reader reader(payload.data(), payload.size());
     reader(s.identity);
     if (!(s.identity == expected)) {
-      throw StateError("the saved state file '" + state_path_.string() + "' was saved by " + describe(s.identity) +
-                       ", not by this " + describe(expected) + " (another agent.state_dir, or remove it)");
+      throw StateError("the saved state file '" + state_path_.string() + "' was saved by " +
+                       describe(s.identity) + ", not by this " + describe(expected) +
+                       " (another agent.state_dir, or remove it)");
     }
-    reader(s.saved_unix_s, s.incarnation, s.session, s.traffic, s.restarts);  // the rest of fields(AgentState)
+    reader(s.saved_unix_s, s.incarnation, s.session, s.traffic,
+           s.restarts);  // the rest of fields(AgentState)
     if (reader.remaining() != 0) throw state::StateFormatError("bytes left after the state");
   } catch (const state::StateFormatError& e) {
-    throw StateError("the saved state file '" + state_path_.string() + "' does not decode: " + e.what());
+    throw StateError("the saved state file '" + state_path_.string() +
+                     "' does not decode: " + e.what());
   }
   for (slam::Keyframe& k : s.session.sgraph.keyframes) {
     const fs::path path = cloudPath(k.id);
@@ -188,8 +194,9 @@ std::optional<AgentState> StateStore::load(const StateIdentity& expected) {
       PointCloud points;
       reader(agent, id, points);
       if (agent != expected.agent || id != k.id) {
-        throw StateError("the saved state file '" + path.string() + "' is keyframe " + std::to_string(id) + " of '" +
-                         agent + "', not keyframe " + std::to_string(k.id) + " of '" + expected.agent + "'");
+        throw StateError("the saved state file '" + path.string() + "' is keyframe " +
+                         std::to_string(id) + " of '" + agent + "', not keyframe " +
+                         std::to_string(k.id) + " of '" + expected.agent + "'");
       }
       k.points_keyframe = std::make_shared<const PointCloud>(std::move(points));
     } catch (const state::StateFormatError& e) {
@@ -205,8 +212,10 @@ bool StateStore::save(const AgentState& s, std::string& error) {
   for (std::size_t k = clouds_written_; k < keyframes.size(); ++k) {
     state::Writer cloud;
     static const PointCloud kNone;
-    cloud(s.identity.agent, keyframes[k].id, keyframes[k].points_keyframe ? *keyframes[k].points_keyframe : kNone);
-    if (!writeDurably(cloudPath(keyframes[k].id), framed(kKindCloud, cloud.bytes()), error)) return false;
+    cloud(s.identity.agent, keyframes[k].id,
+          keyframes[k].points_keyframe ? *keyframes[k].points_keyframe : kNone);
+    if (!writeDurably(cloudPath(keyframes[k].id), framed(kKindCloud, cloud.bytes()), error))
+      return false;
   }
   clouds_written_ = std::max(clouds_written_, keyframes.size());
   state::Writer writer;

@@ -52,7 +52,8 @@ void PeerFusion::peerLeft(const std::string& peer, double now_s) {
 }
 
 PeerFusion::State PeerFusion::state() const {
-  return {store_.state(), graph_.state(), imports_.state(), peers_, map_version_, dropped_alignments_};
+  return {store_.state(), graph_.state(), imports_.state(),
+          peers_,         map_version_,   dropped_alignments_};
 }
 
 void PeerFusion::restore(State state) {

@@ -14,7 +14,8 @@ namespace sgraphs::input {
 // clock's robot time now (none: go on from next_frame). Returns the frames skipped for being
 // earlier than due_s; `pending` is left at the first frame to play.
 inline std::uint64_t resumeInput(SensorSource& source, std::optional<SensorFrame>& pending,
-                                 std::optional<std::uint64_t> next_frame, std::optional<double> due_s) {
+                                 std::optional<std::uint64_t> next_frame,
+                                 std::optional<double> due_s) {
   if (!next_frame) {
     pending.reset();
     return 0;

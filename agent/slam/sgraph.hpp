@@ -53,7 +53,7 @@ struct StageTimings {
 // An optimisation still running on the worker is not part of it.
 struct SGraphState {
   std::vector<OdometrySample> odometry;
-  std::vector<Keyframe> keyframes;      // with their downsampled clouds
+  std::vector<Keyframe> keyframes;  // with their downsampled clouds
   std::vector<PlaneLandmark> planes;
   std::vector<PlaneObservation> observations;
   Floor floor;

@@ -21,7 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("sgraphs-state-test-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("sgraphs-state-test-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
@@ -35,8 +36,8 @@ std::string encoded(const T& value) {
 
 // The S-Graph of robot a on construction_site up to robot time `until_s`, frame by frame as the
 // session plays it; returns the index of the first frame not played.
-std::uint64_t play(slam::SGraph& graph, input::SensorSource& source, std::optional<input::SensorFrame>& pending,
-                   double until_s) {
+std::uint64_t play(slam::SGraph& graph, input::SensorSource& source,
+                   std::optional<input::SensorFrame>& pending, double until_s) {
   while (pending && pending->stamp_s < until_s) {
     if (graph.addOdometry(*pending)) graph.addKeyframe(*pending, source.scan(*pending));
     pending = source.next();
@@ -55,7 +56,8 @@ struct AlignedBrokers {
   }
   AlignedBrokers() {
     std::mt19937 rng(7);
-    const Isometry3 T_world_a = makePose(1.0, -2.0, 0.0, 0.4), T_world_b = makePose(-3.0, 5.0, 0.0, -2.0);
+    const Isometry3 T_world_a = makePose(1.0, -2.0, 0.0, 0.4),
+                    T_world_b = makePose(-3.0, 5.0, 0.0, -2.0);
     const test::PlacedRoom shared{test::officeRoom(6.0, 4.0), Isometry3::Identity()};
     const test::PlacedRoom only_a{test::officeRoom(4.0, 3.0), makePose(8.0, 0.0, 0.0, 0.0)};
     a.setOwnRoom(test::ownRoomFor(shared, T_world_a, 1, test::centreError(rng, 0.05)));
@@ -72,8 +74,10 @@ fusion::PeerFusion::State fusionState() {
   using namespace fusion::testing;
   ThreeAgents agents;
   const Floor floor = makeFloor();
-  const MapLayer alpha = agentLayer(floor, "alpha", agents.T_world_alpha, {kR0, kR1, kCorridor}, 1, localPlaneId, localRoomId);
-  const MapLayer bravo = agentLayer(floor, "bravo", agents.T_world_bravo, {kR1, kCorridor, kR3}, 2, peerPlaneId, peerRoomId);
+  const MapLayer alpha = agentLayer(floor, "alpha", agents.T_world_alpha, {kR0, kR1, kCorridor}, 1,
+                                    localPlaneId, localRoomId);
+  const MapLayer bravo = agentLayer(floor, "bravo", agents.T_world_bravo, {kR1, kCorridor, kR3}, 2,
+                                    peerPlaneId, peerRoomId);
   fusion::FusionConfig config;
   fusion::PeerFusion fusion("alpha", config);
   for (const auto& r : bravo.rooms) fusion.addPeerRoom(r);
@@ -168,7 +172,8 @@ TEST_F(StateStoreTest, RoundTripRestoresEveryField) {
   ASSERT_EQ(loaded->session.sgraph.keyframes.size(), s.session.sgraph.keyframes.size());
   for (std::size_t k = 0; k < s.session.sgraph.keyframes.size(); ++k) {
     ASSERT_TRUE(loaded->session.sgraph.keyframes[k].points_keyframe);
-    EXPECT_EQ(*loaded->session.sgraph.keyframes[k].points_keyframe, *s.session.sgraph.keyframes[k].points_keyframe)
+    EXPECT_EQ(*loaded->session.sgraph.keyframes[k].points_keyframe,
+              *s.session.sgraph.keyframes[k].points_keyframe)
         << "keyframe " << k;
   }
   // ... and a few fields by value, so that an encoding that dropped them would show.
@@ -195,7 +200,8 @@ TEST_F(StateStoreTest, ASecondSaveWritesOnlyTheNewClouds) {
   s.session.sgraph.keyframes = all;
   ASSERT_TRUE(store.save(s, error)) << error;
   EXPECT_EQ(fs::last_write_time(first_cloud), written);
-  EXPECT_EQ(static_cast<std::size_t>(std::distance(fs::directory_iterator(dir / "keyframes"), {})), all.size());
+  EXPECT_EQ(static_cast<std::size_t>(std::distance(fs::directory_iterator(dir / "keyframes"), {})),
+            all.size());
   EXPECT_EQ(StateStore(dir).load(s.identity)->session.sgraph.keyframes.size(), all.size());
   fs::remove_all(dir);
 }
@@ -222,7 +228,8 @@ TEST_F(StateStoreTest, RestoredSGraphGoesOnAsTheUninterruptedOne) {
 
   auto second = sim::makeSimSource("construction_site", 1, "a");
   std::optional<input::SensorFrame> resumed_pending = second->next();
-  EXPECT_EQ(input::resumeInput(*second, resumed_pending, loaded->session.next_frame, std::nullopt), 0u);
+  EXPECT_EQ(input::resumeInput(*second, resumed_pending, loaded->session.next_frame, std::nullopt),
+            0u);
   ASSERT_TRUE(resumed_pending && pending);
   EXPECT_EQ(resumed_pending->index, pending->index);
   play(uninterrupted, *source, pending, 70.0);
@@ -256,7 +263,8 @@ TEST(BrokerState, RestoredBrokerGoesOnAsTheUninterruptedOne) {
   EXPECT_EQ(restored.stats().room_registrations, scene.a.stats().room_registrations);
   // A second shared room refines both the same way.
   std::mt19937 rng(5);
-  const Isometry3 T_world_a = makePose(1.0, -2.0, 0.0, 0.4), T_world_b = makePose(-3.0, 5.0, 0.0, -2.0);
+  const Isometry3 T_world_a = makePose(1.0, -2.0, 0.0, 0.4),
+                  T_world_b = makePose(-3.0, 5.0, 0.0, -2.0);
   const test::PlacedRoom second{test::officeRoom(7.0, 3.5), makePose(9.0, 1.0, 0.0, M_PI / 2)};
   const broker::OwnRoom own = test::ownRoomFor(second, T_world_a, 3, test::centreError(rng, 0.05));
   scene.b.setOwnRoom(test::ownRoomFor(second, T_world_b, 12, test::centreError(rng, 0.05)));
@@ -385,7 +393,8 @@ TEST_F(StateRefusal, AFlippedByteIsRefused) {
 }
 
 TEST_F(StateRefusal, ATruncatedFileIsRefused) {
-  for (const std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{30}, bytes(dir / "state.bin").size() - 1}) {
+  for (const std::size_t keep :
+       {std::size_t{0}, std::size_t{5}, std::size_t{30}, bytes(dir / "state.bin").size() - 1}) {
     write(dir / "state.bin", bytes(dir / "state.bin").substr(0, keep));
     std::string error = loadError(dir, saved_->identity);
     EXPECT_NE(error.find("state.bin"), std::string::npos) << keep << ": " << error;

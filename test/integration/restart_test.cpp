@@ -52,8 +52,8 @@ launch::FleetConfig fleetConfig(const std::filesystem::path& out, int domain) {
   config.replay.rate = kRate;
   for (const std::string name : {"a", "b"}) {
     // A save every 0.5 s (2 s of robot time): the kill lands just after one.
-    config.agent_sets[name] = {"agent.state_dir=" + (out / name / "state").string(), "agent.stats_period_s=0.25",
-                               "agent.state_period_s=0.5"};
+    config.agent_sets[name] = {"agent.state_dir=" + (out / name / "state").string(),
+                               "agent.stats_period_s=0.25", "agent.state_period_s=0.5"};
   }
   return config;
 }
@@ -73,14 +73,16 @@ double angleDeg(const Json& n1, const Json& n2) {
 }
 
 double distance2d(const Json& a, const Json& b) {
-  return std::hypot(a[0].get<double>() - b[0].get<double>(), a[1].get<double>() - b[1].get<double>());
+  return std::hypot(a[0].get<double>() - b[0].get<double>(),
+                    a[1].get<double>() - b[1].get<double>());
 }
 
 // The map's planes by (source agent, id): imported walls keep their owner's ids.
 using PlaneKey = std::pair<std::string, int>;
 std::map<PlaneKey, Json> planesById(const Json& map) {
   std::map<PlaneKey, Json> planes;
-  for (const Json& p : map["planes"]) planes[{p["source_agent"].get<std::string>(), p["id"].get<int>()}] = p;
+  for (const Json& p : map["planes"])
+    planes[{p["source_agent"].get<std::string>(), p["id"].get<int>()}] = p;
   return planes;
 }
 
@@ -94,7 +96,8 @@ void expectSameRooms(const Json& expected, const Json& actual) {
   EXPECT_EQ(actual_planes.size(), actual["planes"].size()) << "a plane twice";
   double worst_centre_m = 0.0, worst_wall_m = 0.0, worst_wall_deg = 0.0;
   for (const Json& room : expected["rooms"]) {
-    const std::string what = room["source_agent"].get<std::string>() + " room " + std::to_string(room["id"].get<int>());
+    const std::string what =
+        room["source_agent"].get<std::string>() + " room " + std::to_string(room["id"].get<int>());
     const Json* match = nullptr;
     int near = 0;
     for (const Json& other : actual["rooms"]) {
@@ -108,7 +111,8 @@ void expectSameRooms(const Json& expected, const Json& actual) {
     const std::string source = room["source_agent"].get<std::string>();
     const double tolerance_m = source == self ? kCentreM : kImportedM;
     EXPECT_LE(distance2d((*match)["centre"], room["centre"]), tolerance_m) << what;
-    if (source == self) worst_centre_m = std::max(worst_centre_m, distance2d((*match)["centre"], room["centre"]));
+    if (source == self)
+      worst_centre_m = std::max(worst_centre_m, distance2d((*match)["centre"], room["centre"]));
     // Its walls: each within the tolerance of one of the matched room's walls.
     for (const Json& id : room["planes"]) {
       const auto wall = expected_planes.find({source, id.get<int>()});
@@ -118,7 +122,8 @@ void expectSameRooms(const Json& expected, const Json& actual) {
         const auto other = actual_planes.find({source, other_id.get<int>()});
         if (other == actual_planes.end()) continue;
         const double deg = angleDeg(other->second["n"], wall->second["n"]);
-        const double m = std::abs(other->second["d"].get<double>() - wall->second["d"].get<double>());
+        const double m =
+            std::abs(other->second["d"].get<double>() - wall->second["d"].get<double>());
         if (deg <= kPlaneDeg && m <= (source == self ? kPlaneM : kImportedM)) {
           found = true;
           if (source == self) {
@@ -127,11 +132,13 @@ void expectSameRooms(const Json& expected, const Json& actual) {
           }
         }
       }
-      EXPECT_TRUE(found) << what << ": wall " << id << " n " << wall->second["n"] << " d " << wall->second["d"];
+      EXPECT_TRUE(found) << what << ": wall " << id << " n " << wall->second["n"] << " d "
+                         << wall->second["d"];
     }
   }
-  std::cout << self << ": " << expected["rooms"].size() << " rooms; own rooms: worst centre " << worst_centre_m
-            << " m, worst wall " << worst_wall_m << " m / " << worst_wall_deg << " deg\n";
+  std::cout << self << ": " << expected["rooms"].size() << " rooms; own rooms: worst centre "
+            << worst_centre_m << " m, worst wall " << worst_wall_m << " m / " << worst_wall_deg
+            << " deg\n";
 }
 
 void expectSameAlignment(const Json& expected, const Json& actual, const std::string& peer) {
@@ -148,8 +155,9 @@ void expectSameAlignment(const Json& expected, const Json& actual, const std::st
                               e["qz"].get<double>() * a["qz"].get<double>() +
                               e["qw"].get<double>() * a["qw"].get<double>());
   EXPECT_LE(2.0 * std::acos(std::min(1.0, dot)) * 180.0 / M_PI, 0.2) << peer;
-  std::cout << "alignment with " << peer << ": " << 2.0 * std::acos(std::min(1.0, dot)) * 180.0 / M_PI
-            << " deg, " << e["x"].get<double>() - a["x"].get<double>() << ", "
+  std::cout << "alignment with " << peer << ": "
+            << 2.0 * std::acos(std::min(1.0, dot)) * 180.0 / M_PI << " deg, "
+            << e["x"].get<double>() - a["x"].get<double>() << ", "
             << e["y"].get<double>() - a["y"].get<double>() << " m apart\n";
 }
 
@@ -196,11 +204,14 @@ TEST(Restart, AKilledAgentResumesFromItsStateAndEndsWithTheFaultFreeMap) {
     return stats.contains("state") ? stats["state"].value("saves", 0) : 0;
   };
   int saves_seen = 0;
-  ASSERT_TRUE(eventually(5min, [&] {
-    const Json stats = readJson(b_dir / "stats.json");
-    saves_seen = saves();
-    return stats.value("robot_time_s", 0.0) >= kKillAfterRobotS && !stats.value("alignments", Json::array()).empty();
-  })) << "b did not align within its first " << kKillAfterRobotS << " s";
+  ASSERT_TRUE(eventually(5min,
+                         [&] {
+                           const Json stats = readJson(b_dir / "stats.json");
+                           saves_seen = saves();
+                           return stats.value("robot_time_s", 0.0) >= kKillAfterRobotS &&
+                                  !stats.value("alignments", Json::array()).empty();
+                         }))
+      << "b did not align within its first " << kKillAfterRobotS << " s";
   ASSERT_TRUE(eventually(1min, [&] { return saves() > saves_seen; }));
   const double killed_robot_s = readJson(b_dir / "stats.json").value("robot_time_s", 0.0);
   faulty.agent("b").kill();
@@ -211,12 +222,14 @@ TEST(Restart, AKilledAgentResumesFromItsStateAndEndsWithTheFaultFreeMap) {
   const Json stats = readJson(b_dir / "stats.json");
   ASSERT_EQ(stats.value("restarts", 0), 1) << stats.dump(1);
   const Json& recovered = stats["recovered"];
-  std::cout << "b killed at robot time " << killed_robot_s << " s; resumed: " << recovered.dump() << '\n';
+  std::cout << "b killed at robot time " << killed_robot_s << " s; resumed: " << recovered.dump()
+            << '\n';
   EXPECT_GT(recovered["keyframes"].get<int>(), 10);
   EXPECT_GE(recovered["rooms"].get<int>(), 1);
   EXPECT_GE(recovered["alignments"].get<int>(), 1);
   EXPECT_GT(recovered["peer_rooms"].get<int>(), 0);
-  EXPECT_GT(recovered["frames_skipped"].get<int>(), 0) << "the shared clock went on while b was down";
+  EXPECT_GT(recovered["frames_skipped"].get<int>(), 0)
+      << "the shared clock went on while b was down";
   EXPECT_LE(recovered["saved_robot_time_s"].get<double>(), killed_robot_s + 1.0);
 
   // The same b went on: a holds it aligned since the first time and refused none of its samples.
@@ -226,10 +239,12 @@ TEST(Restart, AKilledAgentResumesFromItsStateAndEndsWithTheFaultFreeMap) {
   const Json clean_a_alignments = readJson(dir / "clean" / "a" / "alignments.json");
   const Json a_alignments = readJson(dir / "faulty" / "a" / "alignments.json");
   ASSERT_TRUE(a_alignments.contains("b"));
-  EXPECT_LE(a_alignments["b"]["time_found_s"].get<double>(), killed_robot_s) << "a's first alignment with b stays";
+  EXPECT_LE(a_alignments["b"]["time_found_s"].get<double>(), killed_robot_s)
+      << "a's first alignment with b stays";
   const Json b_alignments = readJson(b_dir / "alignments.json");
   ASSERT_TRUE(b_alignments.contains("a"));
-  EXPECT_LE(b_alignments["a"]["time_found_s"].get<double>(), killed_robot_s) << "b's first alignment with a stays";
+  EXPECT_LE(b_alignments["a"]["time_found_s"].get<double>(), killed_robot_s)
+      << "b's first alignment with a stays";
   EXPECT_GT(b_alignments["a"]["time_found_s"].get<double>(), 0.0);
 
   // b's final map and alignment against the fault-free run's.
@@ -238,7 +253,8 @@ TEST(Restart, AKilledAgentResumesFromItsStateAndEndsWithTheFaultFreeMap) {
   expectSameAlignment(clean_a_alignments, a_alignments, "b");
   expectNoDuplicateKeyframes(b_dir / "trajectory.tum");
   // Nothing of a's map lost or doubled either.
-  expectSameRooms(readJson(dir / "clean" / "a" / "map.json"), readJson(dir / "faulty" / "a" / "map.json"));
+  expectSameRooms(readJson(dir / "clean" / "a" / "map.json"),
+                  readJson(dir / "faulty" / "a" / "map.json"));
 }
 
 }  // namespace
