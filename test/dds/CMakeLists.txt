@@ -14,3 +14,8 @@ endif()
 if(TARGET sgraphs_dds)
   sgraphs_add_test(dds_fuzz_regression_tests SOURCES fuzz_regression_test.cpp LIBS sgraphs_dds LABELS unit)
 endif()
+# Two participants in one process on a DDS domain: the listener threads of the agent's edge.
+if(TARGET sgraphs_dds)
+  sgraphs_add_test(dds_listener_threads_tests SOURCES listener_threads_test.cpp LIBS sgraphs_dds
+                   LABELS integration)
+endif()

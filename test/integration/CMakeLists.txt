@@ -17,6 +17,7 @@ if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim AND TARGE
   target_link_libraries(demo_integration_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(demo_integration_tests PRIVATE
     SGRAPHS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SGRAPHS_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  target_include_directories(demo_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   sgraphs_warnings(demo_integration_tests)
   add_dependencies(demo_integration_tests sgraphs-agent sgraphs-eval sgraphs-sim sgraphs-launch)
   add_test(NAME Demo.TwoRobotsAlignAndCompleteTheMapFasterThanOne

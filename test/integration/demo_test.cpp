@@ -10,6 +10,8 @@
 #include <set>
 #include <string>
 
+#include "test/support/test_domain.hpp"
+
 namespace sgraphs::test {
 namespace {
 
@@ -20,7 +22,7 @@ Json runScenario(const std::string& scenario, int domain, const std::string& out
   std::filesystem::remove_all(out);
   const std::string command = std::string("SGRAPHS_BIN_DIR=") + SGRAPHS_BIN_DIR + " " +
                               SGRAPHS_SOURCE_DIR + "/scripts/demo --no-setup --scenario " + scenario +
-                              " --rate 8 --domain " + std::to_string(domain) + " --out " + out +
+                              " --rate 8 --domain " + std::to_string(testDomain(domain)) + " --out " + out +
                               " > " + out + ".log 2>&1";
   const int status = std::system(command.c_str());
   EXPECT_EQ(status, 0) << "see " << out << ".log";

@@ -68,7 +68,7 @@ fs::path SecuredFleet::pki_;
 
 dds::DdsConfig ddsOn(int domain) {
   dds::DdsConfig c;
-  c.domain_id = domain;
+  c.domain_id = testDomain(domain);
   return c;
 }
 
@@ -95,7 +95,7 @@ std::optional<nlohmann::json> cycloneProbe(int domain, int seconds) {
   const fs::path out = fs::temp_directory_path() / ("sgraphs-cyclone-" + std::to_string(getpid()) + ".json");
   const std::string uri = "<CycloneDDS><Domain><General><Interfaces><NetworkInterface address=\"127.0.0.1\" "
                           "multicast=\"true\"/></Interfaces></General></Domain></CycloneDDS>";
-  const std::string command = "CYCLONEDDS_URI='" + uri + "' " + probe.string() + " " + std::to_string(domain) + " " +
+  const std::string command = "CYCLONEDDS_URI='" + uri + "' " + probe.string() + " " + std::to_string(testDomain(domain)) + " " +
                               std::to_string(seconds) + " a > " + out.string();
   if (std::system(command.c_str()) != 0) return nlohmann::json::object();
   std::ifstream in(out);
@@ -200,7 +200,7 @@ TEST_F(SecuredFleet, AgentWritingUnderAnotherNameIsDroppedAndCounted) {
 class Capture {
  public:
   Capture(int domain, const fs::path& file) {
-    const int first = 7400 + 250 * domain;
+    const int first = 7400 + 250 * testDomain(domain);
     std::vector<std::string> args{"/usr/bin/tshark", "-q", "-i", "lo", "-f",
                                   "udp portrange " + std::to_string(first) + "-" + std::to_string(first + 249),
                                   "-w", file.string()};
@@ -281,7 +281,7 @@ TEST_F(SecuredFleet, SecuredAgentsMapConstructionSiteAsUnsecured) {
   const fs::path out = dir("secured-demo");
   const int domain = kDomainBase + 6;
   const std::string command = std::string("SGRAPHS_BIN_DIR=") + SGRAPHS_BIN_DIR + " " + SGRAPHS_SOURCE_DIR +
-                              "/scripts/demo --no-setup --rate 8 --domain " + std::to_string(domain) +
+                              "/scripts/demo --no-setup --rate 8 --domain " + std::to_string(testDomain(domain)) +
                               " --out " + (out / "run").string() + " --set security.enabled=true --set security.dir=" +
                               (pki_ / "fleet").string() + " > " + (out / "demo.log").string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << "see " << out / "demo.log";

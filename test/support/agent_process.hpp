@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "test/support/test_domain.hpp"
 #include "tools/launch/fleet.hpp"
 
 namespace sgraphs::test {
@@ -66,7 +67,7 @@ class AgentProcess {
                                 const std::vector<std::string>& prefix) {
     launch::FleetConfig config;
     config.out = dir;
-    config.domain_id = domain;
+    config.domain_id = testDomain(domain);
     config.sets = sets;
     config.prefix = prefix;
     return launch::fleetAgentSpec(config, name, 0.0);
