@@ -44,6 +44,9 @@ LOSS_PCT = 10
 LOSSY_MESSAGE_BYTES = 8000
 LOSSY_LEASE_S = 5.0  # at 2 s, two status samples lost in a row (~4 % at 19 % end-to-end loss) cut a peer off
 LINGER_S = 10.0              # after its input, an agent serves peers this long (every mode)
+# On the lossy link the last revisions each agent publishes when its input ends arrive through
+# repairs, a few heartbeat rounds with a fifth of the packets gone: both stay longer for them.
+LOSSY_LINGER_S = 30.0
 START_DELAY_S = 3.0          # robot time 0 is this long after the agents are started
 WAIT_MARGIN_S = 120.0        # slack on every bounded wait beyond the replay's own length
 
@@ -222,14 +225,15 @@ def scenario(mode, args, fabric, world_dir, timings):
     """Starts the agents and injects the fault; returns what the checks need to know of it."""
     out = args.out
     duration = max(motion_s(world_dir, r) for r in ROBOTS) / args.rate
-    deadline = time.time() + duration + START_DELAY_S + LINGER_S + WAIT_MARGIN_S
+    linger = LOSSY_LINGER_S if mode == "packet_loss" else LINGER_S
+    deadline = time.time() + duration + START_DELAY_S + linger + WAIT_MARGIN_S
     start = time.time() + START_DELAY_S
     fault = {}
     state_b = [f"agent.state_dir={out}/state_b"] if mode == "kill_restart" else []
     # On a lossy link big samples go as 8 KB fragments (dds.max_message_bytes), so that one lost
     # packet costs one fragment's repair, not the whole sample's.
-    lossy = [f"dds.max_message_bytes={LOSSY_MESSAGE_BYTES}", f"dds.liveliness_lease_s={LOSSY_LEASE_S}"] \
-        if mode == "packet_loss" else []
+    lossy = [f"dds.max_message_bytes={LOSSY_MESSAGE_BYTES}", f"dds.liveliness_lease_s={LOSSY_LEASE_S}",
+             f"agent.linger_s={LOSSY_LINGER_S:.0f}"] if mode == "packet_loss" else []
     if mode == "late_joiner":
         # a lingers long enough to serve b through b's whole run (its own replay clock).
         linger_a = motion_s(world_dir, "b") / args.rate + START_DELAY_S + 2 * LINGER_S
