@@ -8,7 +8,7 @@ target_include_directories(sgraphs_agent_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sgraphs_agent_config PUBLIC sgraphs_dds sgraphs_slam sgraphs_broker yaml-cpp)
 sgraphs_warnings(sgraphs_agent_config)
 
-add_library(sgraphs_agent_daemon daemon.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp
+add_library(sgraphs_agent_daemon daemon.cpp daemon_state.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp
             publisher.cpp output_writer.cpp fault_stats.cpp
             session.cpp wire.cpp state_store.cpp)
 target_link_libraries(sgraphs_agent_daemon PUBLIC sgraphs_agent_config sgraphs_agent_input
