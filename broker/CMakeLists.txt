@@ -5,9 +5,12 @@ add_library(sgraphs_broker
   room_checks.cpp
   room_geometry.cpp
   ring_key_index.cpp
+  room_content.cpp
   room_match.cpp
+  look_alikes.cpp
   hypothesis_selection.cpp
   graph_broker.cpp
+  map_check.cpp
   broker_state.cpp)
 target_link_libraries(sgraphs_broker
   PUBLIC sgraphs_common sgraphs_descriptor sgraphs_registration

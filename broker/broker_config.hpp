@@ -6,6 +6,7 @@
 #include <string>
 
 #include "broker/hypothesis_selection.hpp"
+#include "broker/room_content.hpp"
 #include "common/descriptor/scan_context.hpp"
 #include "common/registration/vgicp.hpp"
 
@@ -70,6 +71,9 @@ struct BrokerConfig {
   // max(forward, reverse) inlier ratio is high; two look-alike rooms (same walls and doors,
   // other furniture) leave each other's furniture unmatched both ways. Four-wall rooms only.
   double min_containment_ratio = 0.95;
+  // Four-wall rooms that both hold content (furniture) must have it in the same places:
+  // same-size rooms furnished differently register wall on wall at inlier ratios of 0.95.
+  RoomContentConfig content;
   double max_centre_offset_m = 1.5;       // |t| of T_selfroom_peerroom: centres estimated by
                                           // both agents cannot be farther apart (m)
   double max_tilt_deg = 5.0;              // roll/pitch of T_selfroom_peerroom (gravity, deg)

@@ -52,7 +52,7 @@ bool GraphBroker::restore(const BrokerState& s) {
     e.descriptor = ScanContext(saved.descriptor_cells, saved.descriptor_radius_m);
     e.compact = encodeScanContext(e.descriptor);
     e.geometry = encodeRoomCloud(e.room.points_room, config_.geometry_resolution_m);
-    e.target = prepareRoomTarget(e.room.points_room, config_.registration);
+    e.prepared = prepareRoom(e.room.points_room, e.room.size_m, config_);
   }
   std::map<std::string, Peer> peers;
   for (const auto& [name, saved] : s.peers) {
@@ -72,7 +72,7 @@ bool GraphBroker::restore(const BrokerState& s) {
         if (!cloud.ok) return false;
         room.has_geometry = true;
         room.geometry = *r.geometry;
-        room.source = prepareRoomSource(cloud.points_room, config_.registration);
+        room.prepared = prepareRoom(cloud.points_room, room.descriptor.size_m, config_);
       }
     }
     for (const auto& [pair, c] : saved.candidates)
@@ -80,13 +80,15 @@ bool GraphBroker::restore(const BrokerState& s) {
     for (const RoomPair& pair : saved.examined) peer.examined[pair] = true;
     peer.hypotheses = saved.hypotheses;
     peer.hypotheses_changed = saved.hypotheses_changed;
-    peer.twins_dirty = true;
     peer.alignment = saved.alignment;
     for (const auto& [id, held] : saved.geometry) {
       RoomCloudDecode cloud = decodeRoomCloud(held.geometry, config_.max_geometry_bytes);
       if (!cloud.ok) return false;
+      const auto described = peer.rooms.find(id);
+      const Eigen::Vector2d size =
+          described != peer.rooms.end() ? described->second.descriptor.size_m : Eigen::Vector2d::Zero();
       peer.geometry[id] = HeldGeometry{held.descriptor_stamp_s, held.geometry,
-                                       prepareRoomSource(cloud.points_room, config_.registration)};
+                                       prepareRoom(cloud.points_room, size, config_)};
     }
   }
   own_ = std::move(own);
@@ -95,8 +97,7 @@ bool GraphBroker::restore(const BrokerState& s) {
   rejected_ = s.rejected;
   counters_ = s.counters;
   stats_ = s.stats;
-  // The twins of each peer are recomputed on the next round; so are ours (with the index).
-  for (auto& [name, peer] : peers_) peer.twins_dirty = true;
+  // Our twins are recomputed with the index on the next round.
   return true;
 }
 

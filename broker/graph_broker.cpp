@@ -44,7 +44,7 @@ bool GraphBroker::setOwnRoom(const OwnRoom& room) {
   entry.room.points_room = voxelDownsample(room.points_room, config_.geometry_voxel_m);
   entry.compact = encodeScanContext(entry.descriptor);
   entry.geometry = encodeRoomCloud(entry.room.points_room, config_.geometry_resolution_m);
-  entry.target = prepareRoomTarget(entry.room.points_room, config_.registration);
+  entry.prepared = prepareRoom(entry.room.points_room, entry.room.size_m, config_);
   own_[room.room_id] = std::move(entry);
   own_index_dirty_ = true;
 
@@ -126,11 +126,10 @@ bool GraphBroker::onPeerDescriptor(const PeerRoomDescriptor& d) {
   if (const auto held = peer.geometry.find(d.room_id);
       held != peer.geometry.end() && d.stamp_s - held->second.descriptor_stamp_s < config_.geometry_refresh_s) {
     room.geometry = held->second.geometry;
-    room.source = held->second.source;
+    room.prepared = held->second.prepared;
     room.has_geometry = true;
     ++stats_.geometry_reused;
   }
-  peer.twins_dirty = true;
   peer.hypotheses_changed = true;
   return true;
 }
@@ -168,10 +167,10 @@ bool GraphBroker::onPeerGeometry(const RoomGeometry& g) {
   RoomCloudDecode decoded = decodeRoomCloud(g.geometry, config_.max_geometry_bytes);
   if (!decoded.ok) return dropSample(decoded.reason);
   room.geometry = g.geometry;
-  room.source = prepareRoomSource(decoded.points_room, config_.registration);
+  room.prepared = prepareRoom(decoded.points_room, room.descriptor.size_m, config_);
   room.has_geometry = true;
   peer_it->second.geometry[g.room_id] =
-      HeldGeometry{room.descriptor.stamp_s, room.geometry, room.source};
+      HeldGeometry{room.descriptor.stamp_s, room.geometry, room.prepared};
   ++(room.requests_sent > 0 ? stats_.geometry_received : stats_.geometry_overheard);
   return true;
 }
@@ -216,18 +215,9 @@ void GraphBroker::rebuildIndex() {
   own_index_.build(std::move(keys));
   own_index_dirty_ = false;
 
-  std::vector<RoomLook> looks;
-  for (const auto& [id, e] : own_) looks.push_back({id, &e.descriptor, e.room.kind, e.room.size_m});
-  own_twins_ = twinRooms(looks, config_.max_size_difference_m, config_.descriptor_threshold);
-}
-
-void GraphBroker::updatePeerTwins(Peer& peer) {
-  std::vector<RoomLook> looks;
-  for (const auto& [id, r] : peer.rooms) {
-    looks.push_back({id, &r.sc, r.descriptor.kind, r.descriptor.size_m});
-  }
-  peer.twins = twinRooms(looks, config_.max_size_difference_m, config_.descriptor_threshold);
-  peer.twins_dirty = false;
+  std::vector<OwnRoomView> views;
+  for (const auto& [id, e] : own_) views.push_back({&e.room, &e.descriptor, &e.prepared});
+  own_twins_ = own_look_alikes_.update(views, config_, stats_.room_registrations);
 }
 
 void GraphBroker::findCandidates(BrokerOutput& out) {
@@ -309,7 +299,7 @@ void GraphBroker::validatePair(const std::string& peer_name, Peer& peer, const R
   candidate.validated = true;
   const OwnEntry& own = own_.at(pair.self_room);
   const PeerRoom& room = peer.rooms.at(pair.peer_room);
-  PairValidation validation = validateRoomPair(own.room, own.target, room.descriptor, room.source,
+  PairValidation validation = validateRoomPair(own.room, own.prepared, room.descriptor, room.prepared,
                                                candidate.match, config_);
   stats_.room_registrations += validation.registrations;
   for (RejectedCandidate& rejection : validation.rejected) {
@@ -328,29 +318,17 @@ void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
     if (!peer.hypotheses_changed) continue;
     peer.hypotheses_changed = false;
     if (peer.hypotheses.empty()) continue;
-    if (peer.twins_dirty) updatePeerTwins(peer);
-    for (MatchHypothesis& h : peer.hypotheses) {
-      h.has_twin = own_twins_.count(h.rooms.self_room) != 0 || peer.twins.count(h.rooms.peer_room) != 0;
-    }
+    markTwins(peer.hypotheses, own_twins_);
     Selection selection = selectConsistentSet(peer.hypotheses, config_.consistency);
-    const auto min_rooms = static_cast<std::size_t>(std::max(config_.min_rooms_each, 1));
-    const auto own_rooms = std::count_if(own_.begin(), own_.end(), [](const auto& e) {
-      return e.second.room.kind == RoomKind::kFourWall;
-    });
-    const auto peer_rooms = std::count_if(peer.rooms.begin(), peer.rooms.end(), [](const auto& e) {
-      return e.second.descriptor.kind == RoomKind::kFourWall;
-    });
-    if (selection.accepted && (static_cast<std::size_t>(own_rooms) < min_rooms ||
-                               static_cast<std::size_t>(peer_rooms) < min_rooms)) {
-      selection.accepted = false;
-      selection.reason = "too_few_rooms";
-    }
+    const MapCheck map_check = checkOnMap(peer, selection);
     if (!selection.accepted) {
       for (const std::size_t m : selection.members) {
         const MatchHypothesis& h = peer.hypotheses[m];
         reject(out, {name, h.rooms.self_room, h.rooms.peer_room, selection.reason,
                      {{"support", static_cast<double>(selection.support)},
-                      {"runner_up_support", static_cast<double>(selection.runner_up_support)}}});
+                      {"runner_up_support", static_cast<double>(selection.runner_up_support)},
+                      {"map_conflicts", static_cast<double>(map_check.conflicts)},
+                      {"map_agreements", static_cast<double>(map_check.agreements)}}});
       }
       continue;
     }

@@ -17,6 +17,7 @@
 #include "broker/broker_config.hpp"
 #include "broker/broker_state.hpp"
 #include "broker/hypothesis_selection.hpp"
+#include "broker/look_alikes.hpp"
 #include "broker/ring_key_index.hpp"
 #include "broker/room_match.hpp"
 #include "broker/types.hpp"
@@ -78,7 +79,7 @@ class GraphBroker {
     ScanContext descriptor;
     CompactScanContext compact;
     CompactRoomCloud geometry;
-    RoomTarget target;
+    PreparedRoom prepared;
   };
   struct PeerRoom {
     PeerRoomDescriptor descriptor;
@@ -88,13 +89,13 @@ class GraphBroker {
     double last_request_s = 0.0;
     bool has_geometry = false;
     CompactRoomCloud geometry;  // as received (saved with the agent's state)
-    PreparedCloud source;
+    PreparedRoom prepared;
     bool renewed = false;  // its owner started over: the next revision replaces any
   };
   struct HeldGeometry {
     double descriptor_stamp_s = 0.0;  // robot time of the revision it was asked for
     CompactRoomCloud geometry;
-    PreparedCloud source;
+    PreparedRoom prepared;
   };
   struct Candidate {
     ScanContextMatch match;
@@ -106,8 +107,6 @@ class GraphBroker {
     std::map<RoomPair, bool> examined;         // pairs already looked at
     std::vector<MatchHypothesis> hypotheses;   // validated room matches
     bool hypotheses_changed = false;
-    std::set<RoomId> twins;  // its rooms that look like another of its rooms
-    bool twins_dirty = false;
     std::optional<Alignment> alignment;
     std::map<RoomId, HeldGeometry> geometry;  // latest geometry per room, across revisions
   };
@@ -123,10 +122,19 @@ class GraphBroker {
   void validatePair(const std::string& peer_name, Peer& peer, const RoomPair& pair,
                     Candidate& candidate, BrokerOutput& out);
   void forgetPeerRoom(Peer& peer, RoomId peer_room);
+  // Peer rooms landing on ours under T_self_peer: the same room, or one judged another
+  // (map_check.cpp).
+  struct MapCheck {
+    int agreements = 0;
+    int conflicts = 0;
+  };
+  MapCheck checkOnMap(const Peer& peer, const Isometry3& T_self_peer) const;
+  // What the map says of an accepted selection: refused (too_few_rooms, map_conflict) when
+  // either agent has too few four-wall rooms or a peer room conflicts with ours.
+  MapCheck checkOnMap(const Peer& peer, Selection& selection) const;
   void reject(BrokerOutput& out, RejectedCandidate candidate);
   bool dropSample(const std::string& reason);
   void rebuildIndex();
-  void updatePeerTwins(Peer& peer);
 
   BrokerConfig config_;
   std::map<RoomId, OwnEntry> own_;
@@ -134,7 +142,8 @@ class GraphBroker {
   RingKeyIndex own_index_;
   std::vector<RoomId> own_index_ids_;
   bool own_index_dirty_ = false;
-  std::set<RoomId> own_twins_;
+  OwnLookAlikes own_look_alikes_;
+  std::set<RoomId> own_twins_;  // our rooms with a look-alike among ours
   std::map<std::string, Peer> peers_;
   std::vector<RejectedCandidate> rejected_;
   std::map<std::string, std::uint64_t> counters_;

@@ -23,6 +23,7 @@ struct MatchHypothesis {
   double descriptor_distance = 1.0;
   double fitness = 0.0;
   double inlier_ratio = 0.0;
+  double content_overlap = -1.0;  // of the rooms' furniture (room_content.hpp), -1: none to judge
   // One of its rooms has a look-alike in its own agent's map: then swapping rooms gives
   // other hypotheses just as good, and the building may repeat where nobody has looked yet.
   bool has_twin = false;

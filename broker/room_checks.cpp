@@ -16,23 +16,6 @@ double percentile(std::vector<double> values, double q) {
 
 }  // namespace
 
-std::set<RoomId> twinRooms(const std::vector<RoomLook>& rooms, double max_size_difference_m,
-                           double descriptor_threshold) {
-  std::set<RoomId> twins;
-  for (std::size_t i = 0; i < rooms.size(); ++i) {
-    for (std::size_t j = i + 1; j < rooms.size(); ++j) {
-      const RoomLook& a = rooms[i];
-      const RoomLook& b = rooms[j];
-      if (a.kind == b.kind && sizesCompatible(a.size_m, b.size_m, max_size_difference_m) &&
-          distance(*a.descriptor, *b.descriptor).distance <= descriptor_threshold) {
-        twins.insert(a.room_id);
-        twins.insert(b.room_id);
-      }
-    }
-  }
-  return twins;
-}
-
 bool isRigid(const Isometry3& T) {
   if (!T.matrix().allFinite()) return false;
   const Matrix3 R = T.linear();

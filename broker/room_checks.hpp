@@ -22,20 +22,6 @@ bool sizesCompatible(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double 
 // through doorways do not inflate it). The fallback when a room comes without its widths.
 Eigen::Vector2d extentOf(const PointCloud& points_room);
 
-// One agent's room as the twin check sees it.
-struct RoomLook {
-  RoomId room_id = 0;
-  const ScanContext* descriptor = nullptr;
-  RoomKind kind = RoomKind::kFourWall;
-  Eigen::Vector2d size_m = Eigen::Vector2d::Zero();
-};
-
-// The rooms that look like another room of the same agent (same kind, compatible size,
-// descriptor distance within the threshold): twins, where swapping rooms gives other
-// hypotheses just as good.
-std::set<RoomId> twinRooms(const std::vector<RoomLook>& rooms, double max_size_difference_m,
-                           double descriptor_threshold);
-
 // Why a peer's descriptor sample is unusable before its cells are decoded (empty: fine):
 // descriptor_agent, descriptor_own_agent, descriptor_id, descriptor_kind, descriptor_pose,
 // descriptor_room_size.

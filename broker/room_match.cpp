@@ -5,6 +5,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "broker/room_checks.hpp"
+
 namespace sgraphs::broker {
 namespace {
 
@@ -18,16 +20,16 @@ GaussianVoxelMap voxelMap(const PreparedCloud& cloud, double resolution_m) {
 
 }  // namespace
 
-PreparedCloud prepareRoomSource(const PointCloud& points_room,
-                                const RoomRegistrationConfig& config) {
-  return prepareCloud(points_room, config.fine);
-}
-
-RoomTarget prepareRoomTarget(const PointCloud& points_room, const RoomRegistrationConfig& config) {
-  const PreparedCloud cloud = prepareCloud(points_room, config.fine);
-  RoomTarget target{voxelMap(cloud, config.coarse.voxel_resolution_m),
-                    voxelMap(cloud, config.fine.voxel_resolution_m), cloud.points.size()};
-  return target;
+PreparedRoom prepareRoom(const PointCloud& points_room, const Eigen::Vector2d& size_m,
+                         const BrokerConfig& config) {
+  PreparedRoom room;
+  room.cloud = prepareCloud(points_room, config.registration.fine);
+  room.coarse = voxelMap(room.cloud, config.registration.coarse.voxel_resolution_m);
+  room.fine = voxelMap(room.cloud, config.registration.fine.voxel_resolution_m);
+  // A room that came without its widths: the extent of its points (room_checks).
+  const Eigen::Vector2d size = size_m.isZero() ? extentOf(points_room) : size_m;
+  room.content = roomContent(room.cloud.points, size, config.content);
+  return room;
 }
 
 std::vector<double> yawHypotheses(double descriptor_yaw_rad, RoomKind kind,
@@ -41,28 +43,46 @@ std::vector<double> yawHypotheses(double descriptor_yaw_rad, RoomKind kind,
   return yaws;
 }
 
-double reverseInlierRatio(const PreparedCloud& peer_room, const PointCloud& points_selfroom,
+double reverseInlierRatio(const PreparedRoom& peer_room, const PreparedRoom& self_room,
                           const Isometry3& T_selfroom_peerroom,
                           const RoomRegistrationConfig& config) {
-  const GaussianVoxelMap target = voxelMap(peer_room, config.fine.voxel_resolution_m);
-  const PreparedCloud source = prepareCloud(points_selfroom, config.fine);
-  const RegistrationResult r = alignVGICP(target, source.points, source.covariances,
-                                          T_selfroom_peerroom.inverse(), config.fine);
+  const RegistrationResult r =
+      alignVGICP(peer_room.fine, self_room.cloud.points, self_room.cloud.covariances,
+                 T_selfroom_peerroom.inverse(), config.fine);
   if (r.num_inliers == 0 || !r.T_target_source.matrix().allFinite()) return 0.0;
   return r.inlier_ratio;
 }
 
-RoomRegistration registerRooms(const RoomTarget& target, const PreparedCloud& source,
+double contentOverlapBothWays(const PreparedRoom& self_room, const PreparedRoom& peer_room,
+                              const Isometry3& T_selfroom_peerroom, const BrokerConfig& config) {
+  const double distance_m = config.registration.fine.max_correspondence_distance_m;
+  const auto min_points = static_cast<std::size_t>(std::max(config.content.min_points, 1));
+  // Two bare rooms: nothing to tell them apart by.
+  if (peer_room.content.size() < min_points && self_room.content.size() < min_points) return -1.0;
+  // Pooled over both rooms' content points: a room with a few pieces of furniture whose
+  // points happen to lie on another room's many pieces does not decide alone, and a room
+  // with furniture against one with (nearly) none is no match.
+  const double n_forward = static_cast<double>(peer_room.content.size());
+  const double n_reverse = static_cast<double>(self_room.content.size());
+  const double forward = std::max(0.0, contentOverlap(peer_room.content, self_room.fine,
+                                                      T_selfroom_peerroom, distance_m, 1));
+  const double reverse = std::max(0.0, contentOverlap(self_room.content, peer_room.fine,
+                                                      T_selfroom_peerroom.inverse(), distance_m, 1));
+  return (forward * n_forward + reverse * n_reverse) / (n_forward + n_reverse);
+}
+
+RoomRegistration registerRooms(const PreparedRoom& target, const PreparedRoom& source,
                                double yaw_guess_rad, const BrokerConfig& config) {
   RoomRegistration out;
   out.yaw_guess_rad = yaw_guess_rad;
   // Both room frames sit at their room's centre at floor height, axes along their maps: the
   // guess is a pure yaw about the common origin.
   const Isometry3 guess = makePose(0.0, 0.0, 0.0, yaw_guess_rad);
-  const RegistrationResult coarse = alignVGICP(target.coarse, source.points, source.covariances,
-                                               guess, config.registration.coarse);
-  out.result = alignVGICP(target.fine, source.points, source.covariances, coarse.T_target_source,
-                          config.registration.fine);
+  const RegistrationResult coarse = alignVGICP(target.coarse, source.cloud.points,
+                                               source.cloud.covariances, guess,
+                                               config.registration.coarse);
+  out.result = alignVGICP(target.fine, source.cloud.points, source.cloud.covariances,
+                          coarse.T_target_source, config.registration.fine);
   const RegistrationResult& r = out.result;
 
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(r.H.topLeftCorner<3, 3>());
@@ -88,8 +108,8 @@ RoomRegistration registerRooms(const RoomTarget& target, const PreparedCloud& so
   return out;
 }
 
-PairValidation validateRoomPair(const OwnRoom& own, const RoomTarget& target,
-                                const PeerRoomDescriptor& peer, const PreparedCloud& peer_source,
+PairValidation validateRoomPair(const OwnRoom& own, const PreparedRoom& own_prepared,
+                                const PeerRoomDescriptor& peer, const PreparedRoom& peer_prepared,
                                 const ScanContextMatch& match, const BrokerConfig& config) {
   PairValidation out;
   const RoomPair pair{own.room_id, peer.room_id};
@@ -97,7 +117,7 @@ PairValidation validateRoomPair(const OwnRoom& own, const RoomTarget& target,
   const double agree_rad = config.consistency.rotation_rad;
   std::vector<RoomRegistration> passed;
   for (const double yaw : yawHypotheses(match.yaw_rad, own.kind, own.size_m, config)) {
-    RoomRegistration reg = registerRooms(target, peer_source, yaw, config);
+    RoomRegistration reg = registerRooms(own_prepared, peer_prepared, yaw, config);
     ++out.registrations;
     auto values = std::vector<std::pair<std::string, double>>{
         {"descriptor_distance", match.distance},
@@ -110,13 +130,24 @@ PairValidation validateRoomPair(const OwnRoom& own, const RoomTarget& target,
     if (reg.passed && own.kind == RoomKind::kFourWall &&
         reg.result.inlier_ratio < config.min_containment_ratio) {
       // Neither room keyframe is (nearly) contained in the other: two look-alike rooms.
-      const double reverse = reverseInlierRatio(peer_source, own.points_room,
+      const double reverse = reverseInlierRatio(peer_prepared, own_prepared,
                                                 reg.result.T_target_source, config.registration);
       if (reverse < config.min_containment_ratio) {
         reg.passed = false;
         reg.reason = "containment";
         values.push_back({"reverse_inlier_ratio", reverse});
       }
+    }
+    if (reg.passed && own.kind == RoomKind::kFourWall) {
+      // Walls on walls, and the furniture elsewhere: two rooms of one size.
+      const double content = contentOverlapBothWays(own_prepared, peer_prepared,
+                                                    reg.result.T_target_source, config);
+      values.push_back({"content_overlap", content});
+      if (content >= 0.0 && content < config.content.min_overlap) {
+        reg.passed = false;
+        reg.reason = "content";
+      }
+      reg.content_overlap = content;
     }
     if (!reg.passed) {
       out.rejected.push_back({peer.agent, pair.self_room, pair.peer_room, reg.reason, values});
@@ -159,6 +190,7 @@ PairValidation validateRoomPair(const OwnRoom& own, const RoomTarget& target,
     h.descriptor_distance = match.distance;
     h.fitness = reg.result.fitness;
     h.inlier_ratio = reg.result.inlier_ratio;
+    h.content_overlap = reg.content_overlap;
     h.four_wall = own.kind == RoomKind::kFourWall;
     out.hypotheses.push_back(h);
   }

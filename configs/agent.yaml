@@ -184,6 +184,11 @@ broker:                           # the Graph Broker (paper §III-C, broker/brok
   max_fitness: 0.5                # VGICP fitness d_t (mean Mahalanobis term of the fine pass)
   min_inlier_ratio: 0.85          # peer points within the fine correspondence distance of ours
   min_containment_ratio: 0.95     # four-wall rooms: max(forward, reverse) inlier ratio at least this
+  content:
+    wall_margin_m: 0.25           # a room's content: its points farther than this from its walls (m) ...
+    floor_margin_m: 0.25          # ... and than this from floor and ceiling (m)
+    min_points: 15                # fewer content points in both rooms: two bare rooms, content not compared
+    min_overlap: 0.8              # two furnished rooms match only if this share of one's content lies on the other's
   max_centre_offset_m: 1.5        # |t| of T_selfroom_peerroom at most this (m)
   max_tilt_deg: 5.0               # roll / pitch of T_selfroom_peerroom at most this (gravity)
   min_translation_eigen_ratio: 0.02 # min / max eigenvalue of H's translation block: below, the match slides

@@ -97,7 +97,7 @@ void fields(A& a, broker::Alignment& x) {
 template <class A>
 void fields(A& a, broker::MatchHypothesis& h) {
   a(h.rooms, h.yaw_guess_rad, h.T_self_peer, h.information, h.descriptor_distance, h.fitness,
-    h.inlier_ratio, h.has_twin, h.four_wall);
+    h.inlier_ratio, h.content_overlap, h.has_twin, h.four_wall);
 }
 template <class A>
 void fields(A& a, broker::RejectedCandidate& r) {

@@ -68,13 +68,13 @@ void BM_RoomPairRegistration(benchmark::State& state) {
   const broker::BrokerConfig config = configFor("a");
   const auto& own = rooms().central(rooms().a);
   const auto& peer = rooms().central(rooms().b);
-  const broker::RoomTarget target = broker::prepareRoomTarget(
-      voxelDownsample(own.points_room, config.geometry_voxel_m), config.registration);
+  const broker::PreparedRoom target =
+      broker::prepareRoom(voxelDownsample(own.points_room, config.geometry_voxel_m), own.size_m, config);
   const auto geometry = broker::decodeRoomCloud(
       broker::encodeRoomCloud(voxelDownsample(peer.points_room, config.geometry_voxel_m),
                               config.geometry_resolution_m),
       config.max_geometry_bytes);
-  const PreparedCloud source = broker::prepareRoomSource(geometry.points_room, config.registration);
+  const broker::PreparedRoom source = broker::prepareRoom(geometry.points_room, peer.size_m, config);
   const double yaw = distance(ScanContext::fromPoints(own.points_room, config.descriptor),
                               ScanContext::fromPoints(peer.points_room, config.descriptor))
                          .yaw_rad +
@@ -84,7 +84,7 @@ void BM_RoomPairRegistration(benchmark::State& state) {
     last = broker::registerRooms(target, source, yaw, config);
     benchmark::DoNotOptimize(last);
   }
-  state.counters["source_points"] = static_cast<double>(source.points.size());
+  state.counters["source_points"] = static_cast<double>(source.cloud.points.size());
   state.counters["inlier_ratio"] = last.result.inlier_ratio;
   state.counters["passed"] = last.passed ? 1.0 : 0.0;
   state.counters["geometry_bytes"] = static_cast<double>(

@@ -1,0 +1,66 @@
+// Whole-map check of a hypothesis (GraphBroker::checkOnMap): under T_self_peer, the peer's
+// rooms that land on rooms we mapped must be those rooms. A peer room whose centre falls inside
+// one of our four-wall rooms agrees when a validated match of the two rooms gives the same
+// transform, and conflicts when the two were judged and are not the same room: another size,
+// a descriptor or a validation (walls, containment, content) that refused them. A pair never
+// judged (its geometry not asked for, or our room revised since) says nothing.
+#include <algorithm>
+
+#include "broker/graph_broker.hpp"
+#include "broker/room_checks.hpp"
+
+namespace sgraphs::broker {
+
+GraphBroker::MapCheck GraphBroker::checkOnMap(const Peer& peer, const Isometry3& T_self_peer) const {
+  MapCheck check;
+  const double tolerance_m = config_.consistency.translation_m;
+  const double tolerance_rad = config_.consistency.rotation_rad;
+  for (const auto& [peer_id, room] : peer.rooms) {
+    if (room.descriptor.kind != RoomKind::kFourWall) continue;
+    const Vector3 centre = T_self_peer * room.descriptor.T_map_room.translation();
+    for (const auto& [own_id, own] : own_) {
+      if (own.room.kind != RoomKind::kFourWall) continue;
+      const double offset = (centre - own.room.T_map_room.translation()).head<2>().norm();
+      if (offset > 0.5 * own.room.size_m.minCoeff()) continue;  // not inside our room
+      const RoomPair pair{own_id, peer_id};
+      const bool agrees = std::any_of(peer.hypotheses.begin(), peer.hypotheses.end(), [&](const auto& h) {
+        return h.rooms == pair && transformsAgree(h.T_self_peer, T_self_peer, tolerance_m, tolerance_rad);
+      });
+      if (agrees) {
+        ++check.agreements;
+        continue;
+      }
+      const auto candidate = peer.candidates.find(pair);
+      const bool judged = peer.examined.count(pair) != 0 &&
+                          (candidate == peer.candidates.end() || candidate->second.validated);
+      if (!sizesCompatible(own.room.size_m, room.descriptor.size_m, config_.max_size_difference_m) ||
+          judged) {
+        ++check.conflicts;
+      }
+    }
+  }
+  return check;
+}
+
+GraphBroker::MapCheck GraphBroker::checkOnMap(const Peer& peer, Selection& selection) const {
+  if (!selection.accepted) return {};
+  const auto four_wall = [](RoomKind kind) { return kind == RoomKind::kFourWall; };
+  const auto own_rooms = std::count_if(own_.begin(), own_.end(),
+                                       [&](const auto& e) { return four_wall(e.second.room.kind); });
+  const auto peer_rooms = std::count_if(peer.rooms.begin(), peer.rooms.end(), [&](const auto& e) {
+    return four_wall(e.second.descriptor.kind);
+  });
+  if (std::min(own_rooms, peer_rooms) < std::max(config_.min_rooms_each, 1)) {
+    selection.accepted = false;
+    selection.reason = "too_few_rooms";
+    return {};
+  }
+  const MapCheck check = checkOnMap(peer, peer.hypotheses[selection.members.front()].T_self_peer);
+  if (check.conflicts > 0) {
+    selection.accepted = false;
+    selection.reason = "map_conflict";
+  }
+  return check;
+}
+
+}  // namespace sgraphs::broker
