@@ -5,7 +5,8 @@
 
 agent:
   name: ""                        # unique per robot; empty = the host name
-  linger_s: -1.0                  # after the input ends, serve peers this long (s), then exit; < 0 = until signalled
+  linger_s: -1.0                  # after the input ends and no peer is mapping, serve peers this long (s), then exit; < 0 = until signalled
+  linger_max_s: 300.0             # but at most this long after the input ends (s); < 0 = no bound
   status_period_s: 1.0            # AgentStatus period (s)
   stats_period_s: 2.0             # stats.json rewrite period (s)
   state_dir: ""                   # save the state here, resume from it on start (docs/ARCHITECTURE.md); "" = off
@@ -188,7 +189,7 @@ broker:                           # the Graph Broker (paper §III-C, broker/brok
     wall_margin_m: 0.25           # a room's content: its points farther than this from its walls (m) ...
     floor_margin_m: 0.25          # ... and than this from floor and ceiling (m)
     min_points: 15                # fewer content points in both rooms: two bare rooms, content not compared
-    min_overlap: 0.8              # two furnished rooms match only if this share of one's content lies on the other's
+    min_overlap: 0.8              # two furnished rooms match only if this share of both rooms' content lies on the other's surfaces
   max_centre_offset_m: 1.5        # |t| of T_selfroom_peerroom at most this (m)
   max_tilt_deg: 5.0               # roll / pitch of T_selfroom_peerroom at most this (gravity)
   min_translation_eigen_ratio: 0.02 # min / max eigenvalue of H's translation block: below, the match slides

@@ -20,7 +20,8 @@ namespace sgraphs::agent {
 
 struct AgentSection {
   std::string name;               // unique per robot; empty = the host name
-  double linger_s = -1.0;         // after the input ends: serve peers this long, then exit; <0 = until signalled
+  double linger_s = -1.0;         // after the input ends and no peer maps any more: serve peers this long, then exit; <0 = until signalled
+  double linger_max_s = 300.0;    // and at most this long after the input ends (s); <0 = no bound
   double status_period_s = 1.0;   // AgentStatus publication period
   double stats_period_s = 2.0;    // stats.json rewrite period
   std::string state_dir;          // save the state here and resume from it on start; empty = off

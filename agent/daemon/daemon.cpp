@@ -137,11 +137,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
       next_state = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(config_.agent.state_period_s));
     }
-    if (config_.agent.linger_s >= 0.0 && input_ended_s_ >= 0.0 &&
-        uptime() - input_ended_s_ >= config_.agent.linger_s) {
-      spdlog::info("input ended {:.1f} s ago (agent.linger_s): stopping", config_.agent.linger_s);
-      break;
-    }
+    if (lingeredEnough()) break;
     // Wait for events until the next thing is due; while replaying as fast as possible or
     // behind the replay clock, only drain what is queued.
     const bool busy = session_ && input_ended_s_ < 0.0 &&
@@ -162,11 +158,32 @@ void Daemon::run(const std::atomic<bool>& stop) {
   if (session_) session_->writeOutputs();  // the final map and alignments
 }
 
+bool Daemon::lingeredEnough() const {
+  const AgentSection& a = config_.agent;
+  if (a.linger_s < 0.0 || input_ended_s_ < 0.0) return false;
+  const double now = uptime();
+  // Peers still mapping may yet bring the evidence of a shared room: serve them, and go on
+  // matching, until linger_s after the last of them (or our input) ended.
+  if (now - std::max(input_ended_s_, peer_mapping_s_) >= a.linger_s) {
+    spdlog::info("input ended {:.1f} s ago, no peer mapping for {:.1f} s (agent.linger_s): stopping",
+                 now - input_ended_s_, a.linger_s);
+    return true;
+  }
+  if (a.linger_max_s >= 0.0 && now - input_ended_s_ >= a.linger_max_s) {
+    spdlog::info("input ended {:.1f} s ago (agent.linger_max_s), peers still mapping: stopping",
+                 now - input_ended_s_);
+    return true;
+  }
+  return false;
+}
+
 void Daemon::handle(Event&& event) {
   const std::string& self = config_.agent.name;
   std::visit(
       Overloaded{
           [&](StatusReceived& e) {
+            const std::string state = e.status.state().to_string();
+            if (state == "starting" || state == "mapping") peer_mapping_s_ = uptime();
             if (auto change = peers_.onStatus(e.status.agent().to_string(), e.status.incarnation(),
                                               e.writer, uptime())) {
               spdlog::info("peer {} {} ({} alive)", change->peer, toString(change->change),

@@ -27,11 +27,13 @@ class Daemon {
   Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source);
   ~Daemon();
 
-  // Runs until `stop` is set or, once the input has ended, agent.linger_s has passed.
+  // Runs until `stop` is set or, once the input has ended, agent.linger_s has passed since
+  // the last peer stopped mapping (at most agent.linger_max_s).
   void run(const std::atomic<bool>& stop);
 
  private:
   void handle(Event&& event);
+  bool lingeredEnough() const;
   void onTick();
   void publishStatus(const std::string& state);
   void publishSynthetic();
@@ -58,6 +60,7 @@ class Daemon {
   std::unique_ptr<Session> session_;  // input.type sim | dataset
   std::set<std::string> geometry_requested_;  // peers whose first room we asked for
   double input_ended_s_ = -1.0;               // uptime at which the input ended; <0 = running
+  double peer_mapping_s_ = -1.0;              // uptime of the last status of a peer still mapping
   double clock_start_unix_s_ = 0.0;           // wall-clock instant of robot time 0
   std::unique_ptr<StateStore> state_store_;   // agent.state_dir set
   std::vector<RestartRecord> restarts_;       // every resume of this agent, oldest first
