@@ -29,6 +29,8 @@ if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim AND TARGE
   add_test(NAME Demo.TwoRobotsAlignAndCompleteTheMapFasterThanOne
            COMMAND demo_integration_tests --gtest_filter=Demo.TwoRobots*)
   add_test(NAME Demo.FourAgentsOnOffice4 COMMAND demo_integration_tests --gtest_filter=Demo.FourAgents*)
+  add_test(NAME Demo.EightAgentsOnLargeFloor COMMAND demo_integration_tests --gtest_filter=Demo.EightAgents*)
+  set_tests_properties(Demo.EightAgentsOnLargeFloor PROPERTIES LABELS "integration;slow" TIMEOUT 1800)
   set_tests_properties(Demo.TwoRobotsAlignAndCompleteTheMapFasterThanOne PROPERTIES
                        LABELS integration TIMEOUT 600)
   set_tests_properties(Demo.FourAgentsOnOffice4 PROPERTIES LABELS integration TIMEOUT 600)

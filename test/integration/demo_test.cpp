@@ -18,11 +18,11 @@ namespace {
 using Json = nlohmann::json;
 
 // Runs scripts/demo without setup against this build's binaries; returns report.json.
-Json runScenario(const std::string& scenario, int domain, const std::string& out) {
+Json runScenario(const std::string& scenario, int domain, const std::string& out, double rate = 8) {
   std::filesystem::remove_all(out);
   const std::string command = std::string("SGRAPHS_BIN_DIR=") + SGRAPHS_BIN_DIR + " " +
                               SGRAPHS_SOURCE_DIR + "/scripts/demo --no-setup --scenario " + scenario +
-                              " --rate 8 --domain " + std::to_string(testDomain(domain)) + " --out " + out +
+                              " --rate " + std::to_string(rate) + " --domain " + std::to_string(testDomain(domain)) + " --out " + out +
                               " > " + out + ".log 2>&1";
   const int status = std::system(command.c_str());
   EXPECT_EQ(status, 0) << "see " << out << ".log";
@@ -95,6 +95,27 @@ TEST(Demo, FourAgentsOnOffice4) {
     }
   }
   for (const auto& [name, set] : linked) EXPECT_EQ(set.size(), linked.size()) << name;
+}
+
+// large_floor: 64 rooms of one size, each furnished differently, eight robots; neighbouring
+// robots share one or two rooms, the west robots' rows through the spine at the end of one
+// route. Real time on two cores (eight agents): about 8 minutes, label slow.
+TEST(Demo, EightAgentsOnLargeFloor) {
+  const std::string out = std::filesystem::temp_directory_path() / "sgraphs-demo-test-large-floor";
+  const Json report = runScenario("large_floor", 84, out, 1.0);
+  ASSERT_TRUE(report.contains("agents"));
+  int complete = 0;
+  for (const auto& [name, agent] : report["agents"].items()) {
+    // Never a wrong alignment: a wrong match is a room or more off (6 m here).
+    for (const auto& [peer, error_m] : agent["alignment_error_m"].items()) {
+      EXPECT_LE(error_m.get<double>(), 0.5) << name << " -> " << peer;
+      EXPECT_LE(agent["alignment_error_deg"][peer].get<double>(), 2.0) << name << " -> " << peer;
+    }
+    // Every robot shares rooms with another, and links with it.
+    EXPECT_GE(agent["alignment_error_m"].size(), 1u) << name;
+    complete += agent["rooms_in_map"] == agent["rooms_gt"] ? 1 : 0;
+  }
+  EXPECT_GE(complete, 1) << "no agent holds the whole floor";
 }
 
 }  // namespace
