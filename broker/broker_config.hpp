@@ -14,6 +14,8 @@ namespace sgraphs::broker {
 
 // Room-to-room VGICP, coarse to fine: the coarse pass widens the basin around the descriptor's
 // yaw guess, the fine pass gives the estimate, its Hessian and the inlier figures.
+// Both stages solve x, y, z and yaw only: the maps share the gravity direction (DESIGN §4), and a
+// tilt fitted to one room (0.2 deg is typical) would lift the peer's map origin 20 m away by 7 cm.
 struct RoomRegistrationConfig {
   RegistrationSettings coarse = [] {
     RegistrationSettings s;
@@ -21,6 +23,7 @@ struct RoomRegistrationConfig {
     s.voxel_resolution_m = 0.6;
     s.voxel_search = VoxelSearch::kDirect7;
     s.max_iterations = 30;
+    s.gravity_aligned = true;
     return s;
   }();
   RegistrationSettings fine = [] {
@@ -30,6 +33,7 @@ struct RoomRegistrationConfig {
     s.voxel_search = VoxelSearch::kDirect7;
     s.max_correspondence_distance_m = 0.2;  // inliers: within 20 cm of a target voxel mean
     s.max_iterations = 30;
+    s.gravity_aligned = true;
     return s;
   }();
 };
@@ -76,7 +80,8 @@ struct BrokerConfig {
   RoomContentConfig content;
   double max_centre_offset_m = 1.5;       // |t| of T_selfroom_peerroom: centres estimated by
                                           // both agents cannot be farther apart (m)
-  double max_tilt_deg = 5.0;              // roll/pitch of T_selfroom_peerroom (gravity, deg)
+  double max_tilt_deg = 5.0;              // roll/pitch of T_selfroom_peerroom (gravity, deg);
+                                          // zero when registration.*.gravity_aligned
   double min_translation_eigen_ratio = 0.02;  // min/max eigenvalue of H's translation block:
                                               // below, the match slides (a bare corridor)
   // Within one pair, a yaw hypothesis wins outright when the runner-up leaves at least

@@ -131,6 +131,7 @@ slam:                             # the local S-Graph (agent/slam/slam_config.hp
     odom_sigma_translation_per_m: 0.02 # odometry noise: position per metre travelled (m/m)
     odom_sigma_yaw_per_m_deg: 0.5 # ... yaw per metre travelled (deg/m)
     odom_sigma_roll_pitch_deg: 0.2 # ... roll and pitch per edge (gravity-aligned odometry)
+    gravity_sigma_deg: 0.1        # each keyframe's roll and pitch against its odometry's (gravity); <= 0: per edge only
     odom_min_sigma_translation_m: 0.005 # floor of an edge's position sigma (m)
     odom_min_sigma_rotation_deg: 0.05 # floor of an edge's rotation sigma
     plane_sigma_angle_deg: 0.5    # pose-plane factor: normal angles ...
@@ -170,6 +171,7 @@ broker:                           # the Graph Broker (paper §III-C, broker/brok
       translation_eps_m: 0.0005   # ... and this translation update (m)
       max_correspondence_distance_m: .inf # correspondences farther than this are dropped (m); .inf: the voxel bounds them
       num_threads: 1              # threads of the cost reduction
+      gravity_aligned: true       # solve x, y, z and yaw only (maps share the gravity direction)
     fine:                         # the estimate, its Hessian and the inlier figures
       downsampling_resolution_m: 0.2 # voxel of the clouds before covariances (m); <= 0: none
       num_neighbors: 20           # k of the per-point covariances
@@ -182,6 +184,7 @@ broker:                           # the Graph Broker (paper §III-C, broker/brok
       translation_eps_m: 0.0005   # ... and this translation update (m)
       max_correspondence_distance_m: 0.2 # correspondences farther than this are dropped (m); .inf: the voxel bounds them
       num_threads: 1              # threads of the cost reduction
+      gravity_aligned: true       # solve x, y, z and yaw only (maps share the gravity direction)
   max_fitness: 0.5                # VGICP fitness d_t (mean Mahalanobis term of the fine pass)
   min_inlier_ratio: 0.85          # peer points within the fine correspondence distance of ours
   min_containment_ratio: 0.95     # four-wall rooms: max(forward, reverse) inlier ratio at least this

@@ -61,6 +61,8 @@ Keys registrationKeys(const std::string& prefix, RegistrationSettings& s, bool p
        "correspondences farther than this are dropped (m); .inf: the voxel bounds them"});
   keys.push_back(
       {prefix + "num_threads", &s.num_threads, atLeast(1), "threads of the cost reduction"});
+  keys.push_back({prefix + "gravity_aligned", &s.gravity_aligned, anyValue(),
+                  "solve x, y, z and yaw only (maps share the gravity direction)"});
   return keys;
 }
 
@@ -220,6 +222,8 @@ Keys slamKeys(slam::SlamConfig& s) {
        "... yaw per metre travelled (deg/m)"},
       {"slam.backend.odom_sigma_roll_pitch_deg", &s.backend.odom_sigma_roll_pitch_deg, above(0),
        "... roll and pitch per edge (gravity-aligned odometry)"},
+      {"slam.backend.gravity_sigma_deg", &s.backend.gravity_sigma_deg, anyValue(),
+       "each keyframe's roll and pitch against its odometry's (gravity); <= 0: per edge only"},
       {"slam.backend.odom_min_sigma_translation_m", &s.backend.odom_min_sigma_translation_m,
        above(0), "floor of an edge's position sigma (m)"},
       {"slam.backend.odom_min_sigma_rotation_deg", &s.backend.odom_min_sigma_rotation_deg, above(0),

@@ -31,7 +31,8 @@ void fields(A& a, slam::PlaneLandmark& p) {
 }
 template <class A>
 void fields(A& a, slam::PlaneObservation& o) {
-  a(o.keyframe, o.plane, o.plane_keyframe, o.segments_keyframe, o.min_keyframe, o.max_keyframe);
+  a(o.keyframe, o.plane, o.plane_keyframe, o.centroid_keyframe, o.segments_keyframe, o.min_keyframe,
+    o.max_keyframe);
 }
 template <class A>
 void fields(A& a, slam::Room& r) {

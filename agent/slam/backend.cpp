@@ -8,6 +8,7 @@
 #include <set>
 
 #include "agent/slam/factors/floor_room_factor.hpp"
+#include "agent/slam/factors/gravity_factor.hpp"
 #include "agent/slam/factors/odometry_factor.hpp"
 #include "agent/slam/factors/pose_plane_factor.hpp"
 #include "agent/slam/factors/room_four_planes_factor.hpp"
@@ -114,6 +115,16 @@ BackendResult optimiseGraph(const BackendGraph& graph, const BackendConfig& conf
         nullptr, b.q[k - 1].data(), b.t[k - 1].data(), b.q[k].data(), b.t[k].data());
   }
 
+  // Each free keyframe's roll and pitch against its odometry's (gravity-aligned odometry).
+  if (config.gravity_sigma_deg > 0.0) {
+    for (int k = first_free; k < num_keyframes; ++k) {
+      addPose(k);
+      const Vector3 up_keyframe = graph.T_odom_keyframe[k].linear().transpose() * Vector3::UnitZ();
+      problem.AddResidualBlock(GravityFactor::Create(up_keyframe, config.gravity_sigma_deg * kDegToRad),
+                               nullptr, b.q[k].data());
+    }
+  }
+
   // Wall layer: every observation of a free plane (its observers outside the window are fixed).
   Eigen::Matrix3d plane_sqrt_info = Eigen::Matrix3d::Zero();
   plane_sqrt_info.diagonal() << 1.0 / (config.plane_sigma_angle_deg * kDegToRad),
@@ -122,7 +133,7 @@ BackendResult optimiseGraph(const BackendGraph& graph, const BackendConfig& conf
     if (!free_planes.count(o.plane)) continue;
     addPose(o.keyframe);
     addPlane(o.plane);
-    problem.AddResidualBlock(PosePlaneFactor::Create(o.plane_keyframe, plane_sqrt_info),
+    problem.AddResidualBlock(PosePlaneFactor::Create(o.plane_keyframe, o.centroid_keyframe, plane_sqrt_info),
                              new ceres::HuberLoss(config.plane_huber), b.q[o.keyframe].data(),
                              b.t[o.keyframe].data(), b.plane[o.plane].data());
   }

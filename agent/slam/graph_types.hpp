@@ -54,6 +54,7 @@ struct PlaneObservation {
   int keyframe = -1;                    // keyframe index
   int plane = -1;                       // PlaneLandmark id
   Plane plane_keyframe;
+  Vector3 centroid_keyframe = Vector3::Zero();  // of the detection's inliers (where it was fitted)
   // The detection's extent, kept so that the map extent can be rebuilt from optimised poses.
   std::vector<Segment> segments_keyframe;
   Vector3 min_keyframe = Vector3::Zero(), max_keyframe = Vector3::Zero();

@@ -84,7 +84,8 @@ void SGraph::associatePlanes(const Keyframe& keyframe,
     if (planes_[ids[k]].source_agent.empty()) planes_[ids[k]].source_agent = agent_;
     const PlaneDetection& d = detections[k];
     observations_.push_back(
-        {keyframe.id, ids[k], d.plane_keyframe, d.segments_keyframe, d.min_keyframe, d.max_keyframe});
+        {keyframe.id, ids[k], d.plane_keyframe, d.centroid_keyframe, d.segments_keyframe, d.min_keyframe,
+         d.max_keyframe});
   }
 }
 

@@ -69,6 +69,9 @@ struct BackendConfig {
   double odom_sigma_translation_per_m = 0.02;   // m / m
   double odom_sigma_yaw_per_m_deg = 0.5;        // deg / m
   double odom_sigma_roll_pitch_deg = 0.2;       // per edge (gravity-aligned odometry)
+  // Each keyframe's roll and pitch against its odometry's, absolutely (gravity-aligned
+  // odometry observes them); <= 0: per edge only.
+  double gravity_sigma_deg = 0.1;
   double odom_min_sigma_translation_m = 0.005;  // floor for edges with little motion
   double odom_min_sigma_rotation_deg = 0.05;
   // Pose-plane measurement noise (minimal plane error: 2 normal angles, offset).

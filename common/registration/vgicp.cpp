@@ -206,9 +206,20 @@ RegistrationResult alignVGICP(const GaussianVoxelMap& target, const PointCloud& 
     result.iterations = iteration + 1;
     bool small_step = false;
     bool accepted = false;
+    Matrix6 H = lin.H;
+    Vector6 b = lin.b;
+    if (settings.gravity_aligned) {
+      // Right perturbation: a rotation about the body z stays a rotation about gravity when
+      // the pose's own tilt is the guess's. Roll and pitch leave the system.
+      for (int i : {3, 4}) {
+        H.row(i).setZero();
+        H.col(i).setZero();
+        H(i, i) = 1.0;
+        b(i) = 0.0;
+      }
+    }
     for (int inner = 0; inner < std::max(settings.max_inner_iterations, 1); ++inner) {
-      const Vector6 delta =
-          (lin.H + lambda * Matrix6::Identity()).ldlt().solve(-lin.b);
+      const Vector6 delta = (H + lambda * Matrix6::Identity()).ldlt().solve(-b);
       small_step = delta.tail<3>().norm() < settings.rotation_eps_rad &&
                    delta.head<3>().norm() < settings.translation_eps_m;
       const Isometry3 T_candidate = T * expSE3(delta);

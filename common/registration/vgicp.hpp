@@ -48,6 +48,10 @@ struct RegistrationSettings {
   // already bounds them by about the voxel diagonal; this tightens it if wanted.
   double max_correspondence_distance_m = std::numeric_limits<double>::infinity();
   int num_threads = 1;  // OpenMP threads for the cost reduction and covariances
+  // Solve x, y, z and yaw only: the guess's roll and pitch are kept. For frames that share the
+  // gravity direction (gravity-aligned odometry), where a tilt fitted to a few metres of
+  // geometry is noise that a lever arm turns into metres of error far away.
+  bool gravity_aligned = false;
 };
 
 struct RegistrationResult {

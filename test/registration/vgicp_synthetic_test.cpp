@@ -221,6 +221,23 @@ TEST_F(SyntheticRoomResult, MaxCorrespondenceDistanceDropsFarPairs) {
   EXPECT_FALSE(none.converged);
 }
 
+// Two clouds that share gravity: the 4-DoF solve recovers x, y, z and yaw and leaves the guess's
+// roll and pitch exactly as they were, even when the surfaces are sampled differently.
+TEST_F(SyntheticRoomResult, GravityAlignedSolveKeepsTheGuessTilt) {
+  const Isometry3 truth = poseOf(0.3, -0.2, 0.05, 0.0, 0.0, 8.0);
+  const PreparedCloud source = prepareCloud(transformed(truth.inverse(), sampleRoom(2)), settings_);
+  RegistrationSettings gravity = settings_;
+  gravity.gravity_aligned = true;
+  const Isometry3 guess = poseOf(0.0, 0.0, 0.0, 0.0, 0.0, 2.0);
+  const RegistrationResult r = alignVGICP(maps_, source.points, source.covariances, guess, gravity);
+  ASSERT_TRUE(r.converged);
+  const Vector3 up = r.T_target_source.linear() * Vector3::UnitZ();
+  EXPECT_NEAR(up.z(), 1.0, 1e-12);  // no tilt at all, not merely a small one
+  const Isometry3 error = truth.inverse() * r.T_target_source;
+  EXPECT_LT(error.translation().norm(), 0.01);
+  EXPECT_LT(rotationAngle(error.linear()), 0.1 * kDegree);
+}
+
 TEST(Vgicp, EmptyOrMismatchedInputsDoNotConverge) {
   GaussianVoxelMap target(0.5);
   const PointCloud points{{0.0, 0.0, 0.0}};

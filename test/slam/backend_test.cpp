@@ -117,16 +117,35 @@ TEST(Factors, PosePlaneIsZeroAtTruthForWallsAndFloorsAndItsJacobianMatchesNumeri
   for (const Plane& plane_map : {unitPlane({0.98, 0.2, 0.0}, -4.0), unitPlane({0, 0, 1}, 0.1),
                                  unitPlane({0, 0, -1}, 2.6)}) {
     const Plane measured = transformPlane(T_map_k.inverse(), plane_map);
+    const Vector3 centroid = -measured.d * measured.n + 3.0 * tangentBasis(measured.n).col(0);
     PoseBlocks k(T_map_k);
     Eigen::Vector4d p = planeVec(plane_map);
     checkFactor(std::unique_ptr<ceres::CostFunction>(
-                    PosePlaneFactor::Create(measured, Eigen::Matrix3d::Identity() * 20.0)),
+                    PosePlaneFactor::Create(measured, centroid, Eigen::Matrix3d::Identity() * 20.0)),
                 {k.q.data(), k.t.data(), p.data()}, m, 1e-9);
     PoseBlocks off(makePose(3.2, 0.8, 1.1, -0.3));
     checkFactor(std::unique_ptr<ceres::CostFunction>(
-                    PosePlaneFactor::Create(measured, Eigen::Matrix3d::Identity() * 20.0)),
+                    PosePlaneFactor::Create(measured, centroid, Eigen::Matrix3d::Identity() * 20.0)),
                 {off.q.data(), off.t.data(), p.data()}, m, -1.0);
   }
+}
+
+// A floor fitted to points 3 m ahead with its normal 1 deg off: the offset error is taken where
+// the points were (none), not below the sensor (5 cm); only the normal residuals see the tilt.
+TEST(Factors, PosePlaneOffsetIsTakenAtTheMeasuredPoints) {
+  const Plane floor_map = unitPlane({0, 0, 1}, 0.6);
+  const Vector3 centroid(3.0, 0.0, -0.6);
+  const Vector3 tilted_n = Eigen::AngleAxisd(M_PI / 180.0, Vector3::UnitY()) * Vector3::UnitZ();
+  const Plane measured{tilted_n, -tilted_n.dot(centroid)};
+  PoseBlocks k(Isometry3::Identity());
+  Eigen::Vector4d p = planeVec(floor_map);
+  std::unique_ptr<ceres::CostFunction> f(PosePlaneFactor::Create(measured, centroid, Eigen::Matrix3d::Identity()));
+  const double* blocks[] = {k.q.data(), k.t.data(), p.data()};
+  double r[3];
+  ASSERT_TRUE(f->Evaluate(blocks, r, nullptr));
+  EXPECT_NEAR(std::hypot(r[0], r[1]), M_PI / 180.0, 1e-4);
+  EXPECT_NEAR(r[2], 0.0, 1e-3);
+  EXPECT_GT(std::abs(measured.d - floor_map.d), 0.05);  // what an offset at the origin would see
 }
 
 TEST(Factors, RoomFactorsAreZeroAtTheTrueCentreAndTheirJacobiansMatchNumerics) {

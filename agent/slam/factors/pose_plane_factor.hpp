@@ -4,11 +4,16 @@
 // T_map_k = (R, t), the plane predicted in the keyframe frame is (paper eq. 5 with
 // T_k_map = (R^T, -R^T t)):
 //   n_k^ = R^T n,   d_k^ = d + n . t.
-// The measured plane (n_m, d_m) has a fixed tangent basis [b1 b2] orthogonal to n_m, so the
-// minimal 3-D error (two normal components in the tangent plane, then the offset) is
-//   r = S [ b1 . n_k^ ;  b2 . n_k^ ;  d_k^ - d_m ],
+// The measured plane (n_m, d_m) has a fixed tangent basis [b1 b2] orthogonal to n_m and was
+// fitted to points around c_m (its inliers' centroid, on the plane), so the minimal 3-D error
+// (two normal components in the tangent plane, then the offset) is
+//   r = S [ b1 . n_k^ ;  b2 . n_k^ ;  n_k^ . c_m + d_k^ ],
 // zero when the prediction equals the measurement, free of the azimuth/elevation singularity
-// at horizontal planes. S is the square-root information (pose-plane information, DESIGN §6).
+// at horizontal planes. The offset is taken where the points are: a fit's normal error moves
+// its offset at the keyframe origin by the lever arm to the points (a floor seen from 2 m on,
+// tilted by 1 deg, is 5 cm off below the sensor and right where it was seen), so an offset at
+// the origin would couple the two errors that S treats as independent. S is the square-root
+// information (pose-plane information, DESIGN §6).
 #pragma once
 
 #include <ceres/autodiff_cost_function.h>
@@ -32,9 +37,10 @@ inline Eigen::Matrix<double, 3, 2> tangentBasis(const Eigen::Vector3d& n) {
 
 class PosePlaneFactor {
  public:
-  PosePlaneFactor(const Plane& measured_keyframe, const Eigen::Matrix3d& sqrt_information)
+  PosePlaneFactor(const Plane& measured_keyframe, const Eigen::Vector3d& centroid_keyframe,
+                  const Eigen::Matrix3d& sqrt_information)
       : n_m_(measured_keyframe.n.normalized()),
-        d_m_(measured_keyframe.d),
+        c_m_(centroid_keyframe - n_m_ * measured_keyframe.signedDistance(centroid_keyframe)),
         basis_(tangentBasis(n_m_)),
         sqrt_information_(sqrt_information) {}
 
@@ -49,20 +55,21 @@ class PosePlaneFactor {
     Eigen::Map<Eigen::Matrix<T, 3, 1>> r(residual_ptr);
     r(0) = basis_.col(0).template cast<T>().dot(n_k);
     r(1) = basis_.col(1).template cast<T>().dot(n_k);
-    r(2) = d_k - T(d_m_);
+    r(2) = n_k.dot(c_m_.template cast<T>()) + d_k;
     r.applyOnTheLeft(sqrt_information_.template cast<T>());
     return true;
   }
 
   static ceres::CostFunction* Create(const Plane& measured_keyframe,
+                                     const Eigen::Vector3d& centroid_keyframe,
                                      const Eigen::Matrix3d& sqrt_information) {
     return new ceres::AutoDiffCostFunction<PosePlaneFactor, 3, 4, 3, 4>(
-        new PosePlaneFactor(measured_keyframe, sqrt_information));
+        new PosePlaneFactor(measured_keyframe, centroid_keyframe, sqrt_information));
   }
 
  private:
   Eigen::Vector3d n_m_;
-  double d_m_;
+  Eigen::Vector3d c_m_;  // the centroid, projected onto the measured plane
   Eigen::Matrix<double, 3, 2> basis_;
   Eigen::Matrix3d sqrt_information_;
 };
