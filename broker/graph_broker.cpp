@@ -353,6 +353,14 @@ void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
     alignment.score = fused.score;
     alignment.stamp_s = now_s;
     alignment.revision = peer.alignment ? peer.alignment->revision + 1 : 1;
+    alignment.evidence.support = static_cast<std::uint32_t>(selection.support);
+    alignment.evidence.runner_up_support = static_cast<std::uint32_t>(selection.runner_up_support);
+    alignment.evidence.rival_sets = static_cast<std::uint32_t>(selection.rival_sets);
+    alignment.evidence.map_agreements = static_cast<std::uint32_t>(map_check.agreements);
+    if (!selection.runner_up.empty()) {
+      const Isometry3& T_rival = peer.hypotheses[selection.runner_up.front()].T_self_peer;
+      alignment.evidence.runner_up_conflicts = static_cast<std::uint32_t>(checkOnMap(peer, T_rival).conflicts);
+    }
     peer.alignment = alignment;
     out.alignments.push_back(alignment);
     ++stats_.alignments_published;

@@ -74,7 +74,12 @@ Selection selectConsistentSet(const std::vector<MatchHypothesis>& hypotheses,
         !transformsAgree(T_best, hypotheses[set.front()].T_self_peer,
                          config.distinct_factor * config.translation_m,
                          config.distinct_factor * config.rotation_rad);
-    if (distinct) runner_up = std::max(runner_up, support(set));
+    if (!distinct) continue;
+    ++selection.rival_sets;
+    if (selection.runner_up.empty() || support(set) > runner_up) {
+      runner_up = support(set);
+      selection.runner_up = set;
+    }
   }
   selection.members = sets[best];
   selection.support = support(sets[best]);

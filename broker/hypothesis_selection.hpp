@@ -49,6 +49,8 @@ struct Selection {
   std::vector<std::size_t> members;  // indices of the best agreeing set (even if refused)
   std::size_t support = 0;           // its four-wall matches (two-wall ones only refine)
   std::size_t runner_up_support = 0; // support of the best set distinct from it
+  std::vector<std::size_t> runner_up;  // that set's members (empty: no rival)
+  std::size_t rival_sets = 0;        // sets with a transform distinct from the best one
   std::string reason;  // why refused: no_hypotheses, support, repetitive, ambiguous
 };
 

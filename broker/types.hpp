@@ -83,6 +83,15 @@ struct RoomPair {
   }
 };
 
+// Why the broker accepted an alignment (alignments.json; not part of the DDS sample).
+struct AlignmentEvidence {
+  std::uint32_t support = 0;              // four-wall room matches that agree on it
+  std::uint32_t runner_up_support = 0;    // ... on the best rival (a distinct transform)
+  std::uint32_t rival_sets = 0;           // agreeing sets with a transform distinct from it
+  std::uint32_t map_agreements = 0;       // peer rooms landing on ours that are ours under it
+  std::uint32_t runner_up_conflicts = 0;  // peer rooms the best rival lays on rooms they are not
+};
+
 // The transform between this agent's map and a peer's (sgraphs/alignments).
 struct Alignment {
   std::string self;
@@ -96,6 +105,7 @@ struct Alignment {
   double score = 0.0;           // mean inlier ratio of those matches, in [0, 1]
   double stamp_s = 0.0;         // robot time at which it was accepted or refined
   std::uint32_t revision = 0;   // 1 when first accepted, +1 per refinement
+  AlignmentEvidence evidence;   // the accepting broker's own record
 };
 
 // A candidate that did not become (part of) an alignment, and why.

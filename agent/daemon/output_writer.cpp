@@ -55,8 +55,16 @@ nlohmann::json alignments(const SessionOutputs& o) {
                             {"peer_alive", peer.alive}};
     if (!peer.alive) entry["time_left_s"] = peer.left_s;
     if (peer.broker) {
+      const broker::AlignmentEvidence& e = peer.broker->evidence;
       entry["broker"] = {{"T_self_peer", poseJson(peer.broker->T_self_peer)}, {"score", peer.broker->score},
-                         {"revision", peer.broker->revision}, {"time_found_s", peer.broker_found_s}};
+                         {"revision", peer.broker->revision}, {"time_found_s", peer.broker_found_s},
+                         {"why", {{"support", e.support},
+                                  {"runner_up_support", e.runner_up_support},
+                                  {"margin", static_cast<int>(e.support) - static_cast<int>(e.runner_up_support)},
+                                  {"rival_sets", e.rival_sets},
+                                  {"map_agreements", e.map_agreements},
+                                  {"map_conflicts", 0},
+                                  {"runner_up_conflicts", e.runner_up_conflicts}}}};
       entry["score"] = peer.broker->score;
     }
     if (peer.own) {

@@ -92,8 +92,12 @@ void fields(A& a, broker::RoomPair& p) {
   a(p.self_room, p.peer_room);
 }
 template <class A>
+void fields(A& a, broker::AlignmentEvidence& e) {
+  a(e.support, e.runner_up_support, e.rival_sets, e.map_agreements, e.runner_up_conflicts);
+}
+template <class A>
 void fields(A& a, broker::Alignment& x) {
-  a(x.self, x.peer, x.T_self_peer, x.covariance, x.rooms, x.score, x.stamp_s, x.revision);
+  a(x.self, x.peer, x.T_self_peer, x.covariance, x.rooms, x.score, x.stamp_s, x.revision, x.evidence);
 }
 template <class A>
 void fields(A& a, broker::MatchHypothesis& h) {

@@ -23,6 +23,8 @@ TEST(HypothesisSelection, OneMatchWithoutRivalIsAccepted) {
   EXPECT_TRUE(s.accepted);
   EXPECT_EQ(s.support, 1u);
   EXPECT_EQ(s.runner_up_support, 0u);
+  EXPECT_EQ(s.rival_sets, 0u);
+  EXPECT_TRUE(s.runner_up.empty());
 }
 
 TEST(HypothesisSelection, EqualSupportForDistinctTransformsIsRefused) {
@@ -43,6 +45,10 @@ TEST(HypothesisSelection, TwoAgainstOneIsRefusedThreeAgainstOneAccepted) {
   EXPECT_TRUE(s.accepted);
   EXPECT_EQ(s.support, 3u);
   EXPECT_EQ(s.runner_up_support, 1u);
+  // The rival is named, so that the whole-map check can be asked about it too.
+  EXPECT_EQ(s.rival_sets, 1u);
+  ASSERT_EQ(s.runner_up.size(), 1u);
+  EXPECT_EQ(s.runner_up.front(), 3u);
 }
 
 TEST(HypothesisSelection, ARoomIsUsedOncePerSet) {

@@ -40,6 +40,11 @@ class OutputWriterTest : public ::testing::Test, protected ThreeAgents {
     a.covariance = Matrix6::Identity() * 1e-4;
     a.score = 0.7;
     a.revision = 3;
+    a.evidence.support = 3;
+    a.evidence.runner_up_support = 1;
+    a.evidence.rival_sets = 2;
+    a.evidence.map_agreements = 4;
+    a.evidence.runner_up_conflicts = 2;
     fusion.addBrokerAlignment(a, 11.0);
     fusion.update(alpha.rooms, alpha.planes, 12.0);
   }
@@ -85,6 +90,13 @@ TEST_F(OutputWriterTest, AlignmentsHoldTheTransformTheChainAndTheEstimates) {
   EXPECT_DOUBLE_EQ(bravo["time_found_s"].get<double>(), 12.0);
   EXPECT_DOUBLE_EQ(bravo["broker"]["time_found_s"].get<double>(), 11.0);
   EXPECT_EQ(bravo["broker"]["revision"].get<int>(), 3);
+  const auto& why = bravo["broker"]["why"];
+  EXPECT_EQ(why["support"].get<int>(), 3);
+  EXPECT_EQ(why["margin"].get<int>(), 2);
+  EXPECT_EQ(why["rival_sets"].get<int>(), 2);
+  EXPECT_EQ(why["map_agreements"].get<int>(), 4);
+  EXPECT_EQ(why["map_conflicts"].get<int>(), 0);
+  EXPECT_EQ(why["runner_up_conflicts"].get<int>(), 2);
   EXPECT_DOUBLE_EQ(bravo["score"].get<double>(), 0.7);
   EXPECT_EQ(bravo["own_estimate"]["revision"].get<int>(), 1);
   EXPECT_TRUE(bravo["peer_alive"].get<bool>());
