@@ -28,6 +28,7 @@ struct BrokerStats {
   std::uint64_t hypotheses = 0;          // room matches that passed validation
   std::uint64_t alignments_published = 0;
   std::uint64_t alignment_conflicts = 0;  // later evidence disagreeing with a published one
+  std::uint64_t alignments_withdrawn = 0;  // published ones the whole-map check later refuted
 };
 
 struct BrokerState {

@@ -315,6 +315,7 @@ void GraphBroker::validatePair(const std::string& peer_name, Peer& peer, const R
 
 void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
   for (auto& [name, peer] : peers_) {
+    withdrawIfContradicted(peer, now_s, out);
     if (!peer.hypotheses_changed) continue;
     peer.hypotheses_changed = false;
     if (peer.hypotheses.empty()) continue;
@@ -336,7 +337,7 @@ void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
     std::vector<RoomPair> rooms;
     for (const std::size_t m : selection.members) rooms.push_back(peer.hypotheses[m].rooms);
     std::sort(rooms.begin(), rooms.end());
-    if (peer.alignment) {
+    if (peer.alignment && !peer.alignment->withdrawn) {
       if (!transformsAgree(peer.alignment->T_self_peer, fused.T_self_peer,
                            config_.consistency.translation_m, config_.consistency.rotation_rad)) {
         ++stats_.alignment_conflicts;  // keep the published one; never jump to another
@@ -378,7 +379,7 @@ void GraphBroker::reject(BrokerOutput& out, RejectedCandidate candidate) {
 
 std::optional<Alignment> GraphBroker::alignment(const std::string& peer) const {
   const auto it = peers_.find(peer);
-  if (it == peers_.end()) return std::nullopt;
+  if (it == peers_.end() || !it->second.alignment || it->second.alignment->withdrawn) return std::nullopt;
   return it->second.alignment;
 }
 

@@ -52,7 +52,7 @@ class GraphBroker {
   // One matching round at robot time now_s.
   BrokerOutput step(double now_s);
 
-  std::optional<Alignment> alignment(const std::string& peer) const;
+  std::optional<Alignment> alignment(const std::string& peer) const;  // none once withdrawn
   // Validated room matches with a peer (accepted into an alignment or not).
   std::vector<MatchHypothesis> hypotheses(const std::string& peer) const;
   const std::vector<RejectedCandidate>& rejected() const { return rejected_; }  // recent ones
@@ -132,6 +132,9 @@ class GraphBroker {
   // What the map says of an accepted selection: refused (too_few_rooms, map_conflict) when
   // either agent has too few four-wall rooms or a peer room conflicts with ours.
   MapCheck checkOnMap(const Peer& peer, Selection& selection) const;
+  // A published alignment that the map now contradicts is taken back: a withdrawn revision goes
+  // out, and the peer is judged afresh (its selection refused while the conflict stands).
+  void withdrawIfContradicted(Peer& peer, double now_s, BrokerOutput& out);
   void reject(BrokerOutput& out, RejectedCandidate candidate);
   bool dropSample(const std::string& reason);
   void rebuildIndex();

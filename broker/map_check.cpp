@@ -42,6 +42,25 @@ GraphBroker::MapCheck GraphBroker::checkOnMap(const Peer& peer, const Isometry3&
   return check;
 }
 
+void GraphBroker::withdrawIfContradicted(Peer& peer, double now_s, BrokerOutput& out) {
+  if (!peer.alignment || peer.alignment->withdrawn) return;
+  const MapCheck check = checkOnMap(peer, peer.alignment->T_self_peer);
+  if (check.conflicts == 0) return;
+  Alignment withdrawal = *peer.alignment;
+  withdrawal.withdrawn = true;
+  withdrawal.revision += 1;
+  withdrawal.stamp_s = now_s;
+  for (const RoomPair& pair : withdrawal.rooms) {
+    reject(out, {withdrawal.peer, pair.self_room, pair.peer_room, "withdrawn",
+                 {{"map_conflicts", static_cast<double>(check.conflicts)},
+                  {"map_agreements", static_cast<double>(check.agreements)}}});
+  }
+  out.alignments.push_back(withdrawal);
+  peer.alignment = withdrawal;  // kept for its revision: a later acceptance counts on from it
+  peer.hypotheses_changed = true;  // decided again this round, with the conflict in view
+  ++stats_.alignments_withdrawn;
+}
+
 GraphBroker::MapCheck GraphBroker::checkOnMap(const Peer& peer, Selection& selection) const {
   if (!selection.accepted) return {};
   const auto four_wall = [](RoomKind kind) { return kind == RoomKind::kFourWall; };

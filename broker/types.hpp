@@ -106,6 +106,9 @@ struct Alignment {
   double stamp_s = 0.0;         // robot time at which it was accepted or refined
   std::uint32_t revision = 0;   // 1 when first accepted, +1 per refinement
   AlignmentEvidence evidence;   // the accepting broker's own record
+  // Taken back: its author met a contradiction (a peer room laid on a room it is not) after
+  // accepting it. Readers drop the edge and what rests on it.
+  bool withdrawn = false;
 };
 
 // A candidate that did not become (part of) an alignment, and why.

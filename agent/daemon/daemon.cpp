@@ -330,6 +330,7 @@ void Daemon::writeOutputs() const {
                        {"geometry_shared", broker.stats().geometry_shared},
                        {"room_registrations", broker.stats().room_registrations},
                        {"alignments_published", broker.stats().alignments_published},
+                       {"alignments_withdrawn", broker.stats().alignments_withdrawn},
                        {"rejected_candidates", broker.rejected().size()}};
   }
   stats["rejected"] = transport_->rejected().snapshot();

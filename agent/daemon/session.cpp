@@ -174,6 +174,13 @@ void Session::brokerRound(double now_s) {
     spdlog::info("candidate match: asked {} for the geometry of room {}", request.owner, request.room_id);
   }
   for (const auto& alignment : out.alignments) {
+    if (alignment.withdrawn) {
+      spdlog::warn("broker: alignment with {} withdrawn (revision {}): a peer room lands on a room of ours "
+                   "it is not", alignment.peer, alignment.revision);
+      fusion_.addBrokerAlignment(alignment, now_s);
+      milestone_ = true;
+      continue;
+    }
     const bool first = !fusion_.peers().count(alignment.peer) || !fusion_.peers().at(alignment.peer).broker;
     milestone_ = milestone_ || first;
     fusion_.addBrokerAlignment(alignment, now_s);
@@ -210,13 +217,20 @@ void Session::fusePeers(double now_s) {
   const auto update = fusion_.update(sgraph_->rooms(), activePlanes(), now_s);
   for (const auto& a : update.publish) {
     transport_.publish(wire::toMsg(a));
+    if (a.withdrawn) {
+      spdlog::warn("alignment with {} withdrawn (revision {})", a.peer, a.revision);
+      continue;
+    }
     const auto& peer = fusion_.peers().at(a.peer);
     const Vector3 t = a.T_self_peer.translation();
     spdlog::info("alignment with {} published (revision {}, {} rooms and {} walls associated): "
                  "t = ({:.3f}, {:.3f}, {:.3f}) m, yaw {:.2f} deg", a.peer, a.revision, peer.own_rooms_associated,
                  peer.own_walls_associated, t.x(), t.y(), t.z(), yawOf(a.T_self_peer) * kRadToDeg);
   }
-  milestone_ = milestone_ || !update.linked.empty();
+  milestone_ = milestone_ || !update.linked.empty() || !update.unlinked.empty();
+  for (const auto& name : update.unlinked) {
+    spdlog::warn("unlinked from {}: no alignment reaches it any more; its rooms and walls left our map", name);
+  }
   for (const auto& name : update.linked) {
     const fusion::AlignmentChain& chain = *fusion_.peers().at(name).chain;
     std::string via;

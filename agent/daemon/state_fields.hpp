@@ -97,7 +97,8 @@ void fields(A& a, broker::AlignmentEvidence& e) {
 }
 template <class A>
 void fields(A& a, broker::Alignment& x) {
-  a(x.self, x.peer, x.T_self_peer, x.covariance, x.rooms, x.score, x.stamp_s, x.revision, x.evidence);
+  a(x.self, x.peer, x.T_self_peer, x.covariance, x.rooms, x.score, x.stamp_s, x.revision, x.evidence,
+    x.withdrawn);
 }
 template <class A>
 void fields(A& a, broker::MatchHypothesis& h) {
@@ -112,7 +113,8 @@ template <class A>
 void fields(A& a, broker::BrokerStats& s) {
   a(s.descriptors_received, s.candidates, s.geometry_requests_sent, s.geometry_received,
     s.geometry_served, s.geometry_reused, s.geometry_overheard, s.geometry_shared,
-    s.room_registrations, s.hypotheses, s.alignments_published, s.alignment_conflicts);
+    s.room_registrations, s.hypotheses, s.alignments_published, s.alignment_conflicts,
+    s.alignments_withdrawn);
 }
 template <class A>
 void fields(A& a, broker::BrokerState::Own& o) {
@@ -170,7 +172,7 @@ void fields(A& a, fusion::AlignmentChain& c) {
 template <class A>
 void fields(A& a, fusion::PeerLink& l) {
   a(l.broker, l.broker_found_s, l.own, l.own_rooms_associated, l.own_walls_associated, l.chain,
-    l.linked_s, l.updated_s, l.alive, l.left_s);
+    l.linked_s, l.updated_s, l.alive, l.left_s, l.refused);
 }
 template <class A>
 void fields(A& a, fusion::PeerFusion::State& s) {

@@ -116,6 +116,7 @@ msg::Alignment toMsg(const broker::Alignment& a) {
     rooms.push_back(p);
   }
   s.rooms(rooms);
+  s.withdrawn(a.withdrawn);
   return s;
 }
 
@@ -132,6 +133,7 @@ broker::Alignment fromMsg(const msg::Alignment& s) {
     a.rooms.push_back(broker::RoomPair{static_cast<broker::RoomId>(p.self_room()),
                                        static_cast<broker::RoomId>(p.peer_room())});
   }
+  a.withdrawn = s.withdrawn();
   return a;
 }
 

@@ -27,14 +27,40 @@ void PeerFusion::addPeerPlane(const slam::PlaneLandmark& plane) {
 }
 
 void PeerFusion::addBrokerAlignment(const broker::Alignment& a, double now_s) {
+  if (a.withdrawn) {
+    withdraw(a.peer);
+    return;
+  }
   PeerLink& peer = peers_[a.peer];
   if (!peer.broker) peer.broker_found_s = now_s;
   peer.broker = a;
+  peer.refused = false;
+}
+
+void PeerFusion::withdraw(const std::string& name) {
+  PeerLink& peer = peers_[name];
+  peer.broker.reset();
+  peer.refused = true;
+  graph_.erase(self_, name);
+  graph_.erase(name, self_);
+  refined_from_.erase(name);
+  if (peer.own) {
+    broker::Alignment withdrawal = *peer.own;
+    withdrawal.withdrawn = true;
+    withdrawal.revision += 1;
+    withdrawals_.push_back(withdrawal);
+    peer.own.reset();
+  }
 }
 
 bool PeerFusion::addPublishedAlignment(const broker::Alignment& a) {
   if (a.self == self_) return true;  // ours: we hold them already
   heard(a.self);
+  if (a.withdrawn) {
+    graph_.erase(a.self, a.peer);
+    return true;
+  }
+  if (a.peer == self_ && peers_.count(a.self) && peers_.at(a.self).refused) return true;
   const Matrix6 covariance = 0.5 * (a.covariance + a.covariance.transpose());
   if (Eigen::LLT<Matrix6>(covariance).info() != Eigen::Success) {
     ++dropped_alignments_;
@@ -93,6 +119,8 @@ bool PeerFusion::moved(const Isometry3& before, const Isometry3& after) const {
 FusionUpdate PeerFusion::update(const std::vector<slam::Room>& own_rooms,
                                 const std::vector<slam::PlaneLandmark>& own_planes, double now_s) {
   FusionUpdate out;
+  out.publish = std::move(withdrawals_);
+  withdrawals_.clear();
   refine(own_rooms, own_planes, now_s, out);
   link(now_s, out);
   import(own_rooms, own_planes, now_s, out);
@@ -154,7 +182,15 @@ std::optional<broker::Alignment> PeerFusion::ownEstimate(const std::string& name
 }
 
 void PeerFusion::link(double now_s, FusionUpdate& out) {
-  for (auto& [name, chain] : graph_.reachable(self_)) {
+  std::map<std::string, AlignmentChain> reachable = graph_.reachable(self_);
+  for (auto& [name, peer] : peers_) {
+    if (!peer.chain || reachable.count(name)) continue;
+    peer.chain.reset();
+    imports_.remove(name);
+    imported_from_.erase(name);
+    out.unlinked.push_back(name);
+  }
+  for (auto& [name, chain] : reachable) {
     PeerLink& peer = peers_[name];
     if (!peer.chain) {
       peer.linked_s = peer.updated_s = now_s;

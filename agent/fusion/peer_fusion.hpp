@@ -12,6 +12,11 @@
 // A peer that leaves (its liveliness lost) keeps its link and its imported rooms: what it mapped
 // is still true. The link is marked not alive with the time it left, until a sample of it
 // arrives again.
+//
+// A withdrawn alignment (our broker's, or one another agent published) takes its edge out of the
+// alignment graph. When our broker withdraws, the peer's estimate of us goes too and stays out
+// until our broker accepts the peer again, and ours is withdrawn to the others; a peer that no
+// chain reaches any more loses its link, and its rooms and walls leave our map.
 #pragma once
 
 #include <cstdint>
@@ -36,7 +41,8 @@ struct PeerLink {
   std::optional<broker::Alignment> own;     // our refined estimate, as published
   std::size_t own_rooms_associated = 0;     // ... and the associations it rests on
   std::size_t own_walls_associated = 0;
-  std::optional<AlignmentChain> chain;      // self ... peer: how we hold its map (once linked)
+  std::optional<AlignmentChain> chain;      // self ... peer: how we hold its map (while linked)
+  bool refused = false;                     // our broker withdrew it: no direct edge until it accepts again
   double linked_s = 0.0;                    // robot time it first became reachable
   double updated_s = 0.0;                   // robot time its transform last moved
   bool alive = true;                        // false once it left, until it is heard again
@@ -47,6 +53,7 @@ struct PeerLink {
 struct FusionUpdate {
   std::vector<broker::Alignment> publish;  // our refined estimates to send
   std::vector<std::string> linked;         // peers linked for the first time
+  std::vector<std::string> unlinked;       // peers no chain reaches any more
   std::vector<PeerRoomKey> imported;       // peer rooms imported for the first time
 };
 
@@ -118,6 +125,7 @@ class PeerFusion {
                                                double now_s);
   bool moved(const Isometry3& before, const Isometry3& after) const;
   void heard(const std::string& peer);
+  void withdraw(const std::string& peer);
 
   std::string self_;
   FusionConfig config_;
@@ -128,6 +136,7 @@ class PeerFusion {
   std::map<std::string, Inputs> refined_from_, imported_from_;
   std::uint64_t map_version_ = 0;
   std::uint64_t dropped_alignments_ = 0;
+  std::vector<broker::Alignment> withdrawals_;  // of our own estimates, sent with the next update
 };
 
 }  // namespace sgraphs::fusion

@@ -48,6 +48,18 @@ std::vector<PeerRoomKey> PeerImports::update(const std::string& peer, const Isom
   return first_imports;
 }
 
+void PeerImports::remove(const std::string& peer) {
+  for (auto it = rooms_.begin(); it != rooms_.end();) {
+    if (it->first.first == peer) {
+      it = rooms_.erase(it);
+      continue;
+    }
+    if (it->second.same_as.first == peer) it->second.same_as = {};
+    ++it;
+  }
+  peers_.erase(peer);
+}
+
 slam::MapSnapshot PeerImports::withImports(slam::MapSnapshot map) const {
   for (const auto& [key, imported] : rooms_) {
     if (imported.inMap()) map.rooms.push_back(imported.room);

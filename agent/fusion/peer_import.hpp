@@ -2,7 +2,8 @@
 // our map frame through its T_self_peer (eqs. 4-5); those associated with ours are ours (not
 // added twice), and a room new to us that an earlier import from another peer already holds is
 // kept once (cross-peer de-duplication). Imported rooms stay once imported: a peer's map is
-// still true after its robot left or its link moved.
+// still true after its robot left or its link moved. They leave only when no link to the peer
+// remains (an alignment withdrawn).
 #pragma once
 
 #include <map>
@@ -38,6 +39,10 @@ class PeerImports {
   std::vector<PeerRoomKey> update(const std::string& peer, const Isometry3& T_self_peer,
                                   const PeerMapLayer& layer, const std::vector<slam::Room>& own_rooms,
                                   const std::vector<slam::PlaneLandmark>& own_planes, double now_s);
+
+  // The peer's rooms and walls leave our map (its link was withdrawn); rooms of other peers
+  // held back as the same room as one of its rooms are in the map again.
+  void remove(const std::string& peer);
 
   // Our map with the imported rooms and walls new to us added.
   slam::MapSnapshot withImports(slam::MapSnapshot map) const;

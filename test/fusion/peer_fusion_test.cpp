@@ -146,6 +146,56 @@ TEST_F(PeerFusionTest, APeerThatLeftKeepsItsRoomsWhereTheyWere) {
   expectEveryWorldRoomOnce(fusion.withImports(ownMap()));
 }
 
+TEST_F(PeerFusionTest, AWithdrawnAlignmentUnlinksThePeerAndWhatChainsThroughIt) {
+  alignAll();
+  // Bravo publishes its estimate of us too: after the withdrawal it must not keep the link.
+  EXPECT_TRUE(fusion.addPublishedAlignment(alignment("bravo", "alpha", truth(T_world_bravo, T_world_alpha))));
+  const auto own_rooms = alpha.rooms.size();
+  ASSERT_GT(fusion.withImports(ownMap()).rooms.size(), own_rooms);
+  broker::Alignment withdrawal = *fusion.peers().at("bravo").broker;
+  withdrawal.withdrawn = true;
+  withdrawal.revision += 1;
+  fusion.addBrokerAlignment(withdrawal, 20.0);
+  const FusionUpdate update = fusion.update(alpha.rooms, alpha.planes, 21.0);
+
+  // Peers are told: our refined estimate of bravo goes out again, withdrawn.
+  ASSERT_EQ(update.publish.size(), 1u);
+  EXPECT_TRUE(update.publish.front().withdrawn);
+  EXPECT_EQ(update.publish.front().peer, "bravo");
+  EXPECT_EQ(update.publish.front().revision, 2u);
+  // Charlie was reached through bravo only: both are unlinked and their rooms and walls left.
+  EXPECT_EQ(update.unlinked, (std::vector<std::string>{"bravo", "charlie"}));
+  EXPECT_TRUE(fusion.linkedPeers().empty());
+  const slam::MapSnapshot map = fusion.withImports(ownMap());
+  EXPECT_EQ(map.rooms.size(), own_rooms);
+  EXPECT_EQ(map.planes.size(), alpha.planes.size());
+  EXPECT_FALSE(fusion.graph().estimate("alpha", "bravo"));
+  EXPECT_FALSE(fusion.graph().estimate("bravo", "alpha"));
+
+  // Bravo's estimate of us refreshed stays out while our broker refuses it ...
+  EXPECT_TRUE(fusion.addPublishedAlignment(alignment("bravo", "alpha", truth(T_world_bravo, T_world_alpha))));
+  EXPECT_TRUE(fusion.update(alpha.rooms, alpha.planes, 22.0).linked.empty());
+  // ... and a new acceptance links both again, with every world room once.
+  fusion.addBrokerAlignment(alignment("alpha", "bravo", truth(T_world_alpha, T_world_bravo)), 30.0);
+  const FusionUpdate again = fusion.update(alpha.rooms, alpha.planes, 31.0);
+  EXPECT_EQ(again.linked, (std::vector<std::string>{"bravo", "charlie"}));
+  expectEveryWorldRoomOnce(fusion.withImports(ownMap()));
+}
+
+// Another agent taking back its estimate removes that edge: what chained through it goes.
+TEST_F(PeerFusionTest, AWithdrawalPublishedByAnotherAgentRemovesItsEdge) {
+  alignAll();
+  ASSERT_TRUE(fusion.peers().at("charlie").chain);
+  broker::Alignment withdrawal = alignment("bravo", "charlie", truth(T_world_bravo, T_world_charlie), 0.01);
+  withdrawal.withdrawn = true;
+  withdrawal.revision = 2;
+  EXPECT_TRUE(fusion.addPublishedAlignment(withdrawal));
+  const FusionUpdate update = fusion.update(alpha.rooms, alpha.planes, 21.0);
+  EXPECT_EQ(update.unlinked, (std::vector<std::string>{"charlie"}));
+  EXPECT_EQ(fusion.linkedPeers(), (std::vector<std::string>{"bravo"}));
+  for (const auto& [key, imported] : fusion.imports().rooms()) EXPECT_NE(key.first, "charlie");
+}
+
 TEST_F(PeerFusionTest, AnEstimateWithABadCovarianceIsDroppedAndCounted) {
   broker::Alignment bad = alignment("bravo", "charlie", truth(T_world_bravo, T_world_charlie));
   bad.covariance(2, 2) = -1.0;
