@@ -3,7 +3,9 @@
 // one of our four-wall rooms agrees when a validated match of the two rooms gives the same
 // transform, and conflicts when the two were judged and are not the same room: another size,
 // a descriptor or a validation (walls, containment, content) that refused them. A pair never
-// judged (its geometry not asked for, or our room revised since) says nothing.
+// judged (its geometry not asked for, or our room revised since) says nothing. The check decides
+// a selection before it is accepted, and is run again on every published alignment each round:
+// a conflict found later withdraws it.
 #include <algorithm>
 
 #include "broker/graph_broker.hpp"
