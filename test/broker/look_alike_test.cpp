@@ -1,10 +1,12 @@
 // The broker in buildings whose rooms look alike (sim/): large_floor's 64 rooms share one size
-// and differ by their furniture; neighbouring robots share one or two rooms. Each pair must
+// and differ by their furniture; neighbouring robots share one or two rooms. two_shared_far_apart
+// (ten such rooms, two robots sharing the two at the corridor's ends) likewise. Each pair must
 // align on what it shares and nothing else.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "broker/graph_broker.hpp"
@@ -22,13 +24,15 @@ struct Pair {
   Isometry3 T_a_b;
 };
 
-const sim::Simulation& largeFloor() {
-  static const sim::Simulation sim(sim::loadScenario("large_floor"), 1);
-  return sim;
+const sim::Simulation& simulation(const std::string& scenario) {
+  static std::map<std::string, std::unique_ptr<sim::Simulation>> held;
+  auto& sim = held[scenario];
+  if (!sim) sim = std::make_unique<sim::Simulation>(sim::loadScenario(scenario), 1);
+  return *sim;
 }
 
-Pair simulatePair(const std::string& robot_a, const std::string& robot_b) {
-  const sim::Simulation& sim = largeFloor();
+Pair simulatePair(const std::string& scenario, const std::string& robot_a, const std::string& robot_b) {
+  const sim::Simulation& sim = simulation(scenario);
   Pair pair{test::simulateAgentRooms(sim, robot_a, 1), test::simulateAgentRooms(sim, robot_b, 1),
             Isometry3::Identity()};
   pair.T_a_b = pair.a.T_world_odom.inverse() * pair.b.T_world_odom;
@@ -51,11 +55,17 @@ std::set<std::string> shared(const Pair& p) {
   return both;
 }
 
-class LargeFloor : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+struct Robots {
+  const char* scenario;
+  const char* a;
+  const char* b;
+};
 
-TEST_P(LargeFloor, AlignsOnTheSharedRoomsOnly) {
-  const auto [robot_a, robot_b] = GetParam();
-  const Pair run = simulatePair(robot_a, robot_b);
+class LookAlikeFloor : public ::testing::TestWithParam<Robots> {};
+
+TEST_P(LookAlikeFloor, AlignsOnTheSharedRoomsOnly) {
+  const Robots robots = GetParam();
+  const Pair run = simulatePair(robots.scenario, robots.a, robots.b);
   broker::BrokerConfig ca, cb;
   ca.self_agent = "a";
   cb.self_agent = "b";
@@ -113,14 +123,18 @@ TEST_P(LargeFloor, AlignsOnTheSharedRoomsOnly) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Neighbours, LargeFloor,
-                         ::testing::Values(std::make_pair("w0", "e0"), std::make_pair("w0", "w1"),
-                                           std::make_pair("w1", "e1"), std::make_pair("w3", "e3"),
-                                           std::make_pair("e2", "e3"), std::make_pair("e1", "e2"),
-                                           std::make_pair("e0", "e3")),
-                         [](const auto& info) {
-                           return std::string(info.param.first) + "_" + info.param.second;
-                         });
+std::string robotsName(const ::testing::TestParamInfo<Robots>& info) {
+  return std::string(info.param.a) + "_" + info.param.b;
+}
+
+INSTANTIATE_TEST_SUITE_P(LargeFloor, LookAlikeFloor,
+                         ::testing::Values(Robots{"large_floor", "w0", "e0"}, Robots{"large_floor", "w0", "w1"},
+                                           Robots{"large_floor", "w1", "e1"}, Robots{"large_floor", "w3", "e3"},
+                                           Robots{"large_floor", "e2", "e3"}, Robots{"large_floor", "e1", "e2"},
+                                           Robots{"large_floor", "e0", "e3"}),
+                         robotsName);
+INSTANTIATE_TEST_SUITE_P(TwoSharedFarApart, LookAlikeFloor,
+                         ::testing::Values(Robots{"two_shared_far_apart", "a", "b"}), robotsName);
 
 }  // namespace
 }  // namespace sgraphs
