@@ -47,5 +47,17 @@ TEST(DdsFuzzRegression, SeedSampleStillDeserialises) {
   EXPECT_EQ(sample.points_room().size(), 3u * 40u);
 }
 
+TEST(DdsFuzzRegression, AlignmentSeedDeserialisesWithItsWithdrawnFlag) {
+  SerializedPayload_t payload = payloadOf("corpus/fuzz_dds_sample/alignment");
+  msg::Alignment sample;
+  SampleType<msg::AlignmentPubSubType> registered;
+  ASSERT_TRUE(registered.deserialize(&payload, &sample));
+  EXPECT_FALSE(sample.self_agent().to_string().empty());
+  EXPECT_FALSE(sample.withdrawn());
+  // Without the flag's byte (the seed as the type was before it) the sample is refused, not thrown.
+  payload.length -= 1;
+  EXPECT_FALSE(registered.deserialize(&payload, &sample));
+}
+
 }  // namespace
 }  // namespace sgraphs::dds
