@@ -127,13 +127,17 @@ class GraphBroker {
   struct MapCheck {
     int agreements = 0;
     int conflicts = 0;
+    int size_conflicts = 0;  // of those: a peer room of another size where we mapped a room
   };
   MapCheck checkOnMap(const Peer& peer, const Isometry3& T_self_peer) const;
   // What the map says of an accepted selection: refused (too_few_rooms, map_conflict) when
   // either agent has too few four-wall rooms or a peer room conflicts with ours.
   MapCheck checkOnMap(const Peer& peer, Selection& selection) const;
   // A published alignment that the map now contradicts is taken back: a withdrawn revision goes
-  // out, and the peer is judged afresh (its selection refused while the conflict stands).
+  // out, and the peer is judged afresh (its selection refused while the conflict stands). Only
+  // a room of another size withdraws: a pair of one size that validation refused may be the
+  // same room seen in part (containment, content), which bars a new acceptance but is not
+  // evidence enough to undo one.
   void withdrawIfContradicted(Peer& peer, double now_s, BrokerOutput& out);
   void reject(BrokerOutput& out, RejectedCandidate candidate);
   bool dropSample(const std::string& reason);

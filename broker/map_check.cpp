@@ -5,7 +5,7 @@
 // a descriptor or a validation (walls, containment, content) that refused them. A pair never
 // judged (its geometry not asked for, or our room revised since) says nothing. The check decides
 // a selection before it is accepted, and is run again on every published alignment each round:
-// a conflict found later withdraws it.
+// a room of another size found later withdraws it.
 #include <algorithm>
 
 #include "broker/graph_broker.hpp"
@@ -35,10 +35,9 @@ GraphBroker::MapCheck GraphBroker::checkOnMap(const Peer& peer, const Isometry3&
       const auto candidate = peer.candidates.find(pair);
       const bool judged = peer.examined.count(pair) != 0 &&
                           (candidate == peer.candidates.end() || candidate->second.validated);
-      if (!sizesCompatible(own.room.size_m, room.descriptor.size_m, config_.max_size_difference_m) ||
-          judged) {
-        ++check.conflicts;
-      }
+      const bool other_size = !sizesCompatible(own.room.size_m, room.descriptor.size_m, config_.max_size_difference_m);
+      if (other_size || judged) ++check.conflicts;
+      if (other_size) ++check.size_conflicts;
     }
   }
   return check;
@@ -47,7 +46,7 @@ GraphBroker::MapCheck GraphBroker::checkOnMap(const Peer& peer, const Isometry3&
 void GraphBroker::withdrawIfContradicted(Peer& peer, double now_s, BrokerOutput& out) {
   if (!peer.alignment || peer.alignment->withdrawn) return;
   const MapCheck check = checkOnMap(peer, peer.alignment->T_self_peer);
-  if (check.conflicts == 0) return;
+  if (check.size_conflicts == 0) return;
   Alignment withdrawal = *peer.alignment;
   withdrawal.withdrawn = true;
   withdrawal.revision += 1;

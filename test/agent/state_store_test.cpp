@@ -265,7 +265,8 @@ TEST(BrokerState, RestoredBrokerGoesOnAsTheUninterruptedOne) {
   std::mt19937 rng(5);
   const Isometry3 T_world_a = makePose(1.0, -2.0, 0.0, 0.4),
                   T_world_b = makePose(-3.0, 5.0, 0.0, -2.0);
-  const test::PlacedRoom second{test::officeRoom(7.0, 3.5), makePose(9.0, 1.0, 0.0, M_PI / 2)};
+  // Clear of a's room at (8, 0): a peer room laid over a room of another size withdraws.
+  const test::PlacedRoom second{test::officeRoom(7.0, 3.5), makePose(0.0, 9.0, 0.0, M_PI / 2)};
   const broker::OwnRoom own = test::ownRoomFor(second, T_world_a, 3, test::centreError(rng, 0.05));
   scene.b.setOwnRoom(test::ownRoomFor(second, T_world_b, 12, test::centreError(rng, 0.05)));
   for (broker::GraphBroker* broker : {&scene.a, &restored}) {
