@@ -261,7 +261,8 @@ TEST_F(SecuredFleet, CaptureOfSecuredRunHoldsNoPlaintext) {
       }
       agents.push_back(std::make_unique<AgentProcess>(name, run_dir, domain, sets));
     }
-    EXPECT_TRUE(eventually(15s, [&] {
+    // 3-4 s as a rule; once in a fresh-clone CI run the plain pair took over 15 s.
+    EXPECT_TRUE(eventually(40s, [&] {
       return holdsRoomsOf(*agents[0], "robot-bravo-7") && holdsRoomsOf(*agents[1], "robot-alpha-7");
     })) << "the agents did not exchange their rooms";
     for (auto& agent : agents) EXPECT_EQ(agent->stop(), 0);
