@@ -176,7 +176,7 @@ void Session::brokerRound(double now_s) {
   for (const auto& alignment : out.alignments) {
     if (alignment.withdrawn) {
       spdlog::warn("broker: alignment with {} withdrawn (revision {}): a peer room lands on a room of ours "
-                   "it is not", alignment.peer, alignment.revision);
+                   "of another size", alignment.peer, alignment.revision);
       fusion_.addBrokerAlignment(alignment, now_s);
       milestone_ = true;
       continue;
