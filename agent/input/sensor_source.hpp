@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/geometry.hpp"
 #include "common/point_cloud.hpp"
@@ -21,11 +22,20 @@ struct SensorFrame {
   Isometry3 T_odom_sensor = Isometry3::Identity();  // odometry pose of the LiDAR (drifting)
 };
 
+// A scan with the time of each point within its sweep, where the source knows it (ROS clouds
+// with a t/time field, the simulator with motion distortion on).
+struct TimedScan {
+  PointCloud points_sensor;
+  std::vector<float> time_s;  // per point: seconds after the frame's stamp; empty = not known
+};
+
 class SensorSource {
  public:
   virtual ~SensorSource() = default;
   virtual std::optional<SensorFrame> next() = 0;          // odometry, in time order; nullopt at end
   virtual PointCloud scan(const SensorFrame& frame) = 0;  // points in the sensor frame (lazy)
+  // The same points with their times; sources that know no times return none.
+  virtual TimedScan timedScan(const SensorFrame& frame) { return {scan(frame), {}}; }
   virtual const std::string& robot() const = 0;
   virtual double duration_s() const = 0;
 };
