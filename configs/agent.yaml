@@ -13,11 +13,21 @@ agent:
   state_period_s: 2.0             # state save period (wall s)
 
 input:
-  type: none                      # none (bare peer) | sim | dataset
+  type: none                      # none (bare peer) | sim | dataset | bag (a recording file) | ros2 (live topics)
   scenario: construction_site     # input.type sim: built-in name or a scenario file
   seed: 1                         # input.type sim: seed of the simulated noise
   robot: ""                       # which robot of the scenario this agent is
-  path: ""                        # input.type dataset: DIR/<robot> written by `sgraphs-sim export`
+  path: ""                        # dataset: DIR/<robot> written by `sgraphs-sim export`; bag: .mcap, .db3 or .bag file
+  cloud_topic: /points            # bag, ros2: the sensor_msgs/PointCloud2 topic
+  odom_topic: /odom               # bag, ros2: the nav_msgs/Odometry topic (input.odometry wheel)
+  odometry: wheel                 # wheel: the source's odometry | lidar: scan-to-local-map registration of the scans
+  T_base_lidar:                   # the LiDAR's pose on the robot (ROS: the base -> lidar transform)
+    x: 0.0                        # bag, ros2: the LiDAR in the odometry's child frame (m) ...
+    y: 0.0                        # (m)
+    z: 0.0                        # (m)
+    roll_deg: 0.0                 # rotation R = Rz(yaw) Ry(pitch) Rx(roll) (deg)
+    pitch_deg: 0.0                # (deg)
+    yaw_deg: 0.0                  # (deg)
   rate: 1.0                       # replay speed (1 = real time); 0 = as fast as possible
   start_unix_s: 0.0               # wall-clock instant of robot time 0, shared by agents started together; 0 = now
 

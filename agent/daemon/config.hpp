@@ -28,12 +28,23 @@ struct AgentSection {
   double state_period_s = 2.0;    // state save period (wall s)
 };
 
+// A rigid transform in a config: translation (m) and roll, pitch, yaw (stored in rad, written
+// in degrees), applied as R = Rz(yaw) Ry(pitch) Rx(roll).
+struct ExtrinsicSection {
+  double x = 0.0, y = 0.0, z = 0.0;
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;
+};
+
 struct InputSection {
-  std::string type = "none";      // none | sim | dataset
+  std::string type = "none";      // none | sim | dataset | bag | ros2
   std::string scenario = "construction_site";
   std::uint64_t seed = 1;
   std::string robot;              // robot of the scenario this agent is
-  std::string path;               // dataset directory (input.type: dataset)
+  std::string path;               // dataset directory or recording file (dataset, bag)
+  std::string cloud_topic = "/points";  // bag, ros2: sensor_msgs/PointCloud2
+  std::string odom_topic = "/odom";     // bag, ros2: nav_msgs/Odometry (odometry: wheel)
+  std::string odometry = "wheel";       // wheel (the source's odometry) | lidar (scan-to-map)
+  ExtrinsicSection T_base_lidar;        // bag, ros2: the cloud's frame in the odometry's child frame
   double rate = 1.0;              // replay speed; 0 = as fast as possible
   double start_unix_s = 0.0;      // wall-clock instant of robot time 0 (shared by agents that
                                   // start together); 0 = when this agent starts

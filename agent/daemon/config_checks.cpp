@@ -62,8 +62,8 @@ std::string checkRange(const ConfigField& field, const Range& r) {
 }
 
 std::string checkAcrossKeys(const AgentConfig& c) {
-  if (c.input.type == "dataset" && c.input.path.empty())
-    return "input.path: required when input.type is dataset";
+  if ((c.input.type == "dataset" || c.input.type == "bag") && c.input.path.empty())
+    return "input.path: required when input.type is " + c.input.type;
   if (c.input.type == "sim" && c.input.robot.empty())
     return "input.robot: required when input.type is sim";
   if (!c.dds.user_multicast.empty()) {
