@@ -47,10 +47,7 @@ void GraphBroker::withdrawIfContradicted(Peer& peer, double now_s, BrokerOutput&
   if (!peer.alignment || peer.alignment->withdrawn) return;
   const MapCheck check = checkOnMap(peer, peer.alignment->T_self_peer);
   if (check.size_conflicts == 0) return;
-  Alignment withdrawal = *peer.alignment;
-  withdrawal.withdrawn = true;
-  withdrawal.revision += 1;
-  withdrawal.stamp_s = now_s;
+  const Alignment withdrawal = withdrawalOf(*peer.alignment, now_s);
   for (const RoomPair& pair : withdrawal.rooms) {
     reject(out, {withdrawal.peer, pair.self_room, pair.peer_room, "withdrawn",
                  {{"map_conflicts", static_cast<double>(check.conflicts)},

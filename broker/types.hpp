@@ -111,6 +111,15 @@ struct Alignment {
   bool withdrawn = false;
 };
 
+// The revision of `a` that takes it back, at robot time stamp_s.
+inline Alignment withdrawalOf(const Alignment& a, double stamp_s) {
+  Alignment withdrawal = a;
+  withdrawal.withdrawn = true;
+  withdrawal.revision += 1;
+  withdrawal.stamp_s = stamp_s;
+  return withdrawal;
+}
+
 // A candidate that did not become (part of) an alignment, and why.
 struct RejectedCandidate {
   std::string peer;

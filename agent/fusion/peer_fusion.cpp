@@ -45,10 +45,7 @@ void PeerFusion::withdraw(const std::string& name) {
   graph_.erase(name, self_);
   refined_from_.erase(name);
   if (peer.own) {
-    broker::Alignment withdrawal = *peer.own;
-    withdrawal.withdrawn = true;
-    withdrawal.revision += 1;
-    withdrawals_.push_back(withdrawal);
+    withdrawals_.push_back(broker::withdrawalOf(*peer.own, peer.own->stamp_s));
     peer.own.reset();
   }
 }
