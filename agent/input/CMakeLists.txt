@@ -9,3 +9,43 @@ add_library(sgraphs_agent_inputs source_factory.cpp)
 target_link_libraries(sgraphs_agent_inputs PUBLIC sgraphs_agent_input sgraphs_agent_config
                       PRIVATE sgraphs_sim)
 sgraphs_warnings(sgraphs_agent_inputs)
+
+# ---- ROS 1 bags (sgraphs_ros1_input) ----------------------------------------------------------
+# openRos1Bag over Debian's rosbag_storage; the only target that sees ROS 1 headers. Found by
+# hand: rosbag_storage's CMake config pulls in ROS 2's pluginlib/ament (which runs Python at
+# configure time) and its pkg-config file requires pluginlib.pc, which Debian does not ship. The
+# include dirs below are the ROS 2 packages' nested ones that rosbag/bag.h reaches through
+# pluginlib. Built when all are found (scripts/setup installs them); the target's existence is
+# the marker for tests and callers.
+find_path(SGRAPHS_ROSBAG_INCLUDE_DIR rosbag/bag.h)
+find_path(SGRAPHS_PLUGINLIB_INCLUDE_DIR pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib)
+find_path(SGRAPHS_CLASS_LOADER_INCLUDE_DIR class_loader/class_loader.hpp PATH_SUFFIXES class_loader)
+find_path(SGRAPHS_RCPPUTILS_INCLUDE_DIR rcpputils/shared_library.hpp PATH_SUFFIXES rcpputils)
+find_path(SGRAPHS_RCUTILS_INCLUDE_DIR rcutils/types.h PATH_SUFFIXES rcutils)
+find_path(SGRAPHS_AMENT_INDEX_INCLUDE_DIR ament_index_cpp/get_package_prefix.hpp PATH_SUFFIXES ament_index_cpp)
+find_library(SGRAPHS_ROSBAG_STORAGE_LIBRARY rosbag_storage)
+find_library(SGRAPHS_ROSTIME_LIBRARY rostime)
+find_library(SGRAPHS_ROSCPP_SERIALIZATION_LIBRARY roscpp_serialization)
+find_library(SGRAPHS_CPP_COMMON_LIBRARY cpp_common)
+set(sgraphs_ros1_found ON)
+foreach(var SGRAPHS_ROSBAG_INCLUDE_DIR SGRAPHS_PLUGINLIB_INCLUDE_DIR SGRAPHS_CLASS_LOADER_INCLUDE_DIR
+            SGRAPHS_RCPPUTILS_INCLUDE_DIR SGRAPHS_RCUTILS_INCLUDE_DIR SGRAPHS_AMENT_INDEX_INCLUDE_DIR
+            SGRAPHS_ROSBAG_STORAGE_LIBRARY SGRAPHS_ROSTIME_LIBRARY SGRAPHS_ROSCPP_SERIALIZATION_LIBRARY
+            SGRAPHS_CPP_COMMON_LIBRARY)
+  if(NOT ${var})
+    set(sgraphs_ros1_found OFF)
+    message(STATUS "ROS 1 bags: not built (${var} not found; scripts/setup installs librosbag-storage-dev)")
+    break()
+  endif()
+endforeach()
+if(sgraphs_ros1_found)
+  add_library(sgraphs_ros1_input ros/ros1_bag.cpp ros/ros1_serialization.cpp)
+  target_include_directories(sgraphs_ros1_input SYSTEM PRIVATE
+    ${SGRAPHS_ROSBAG_INCLUDE_DIR} ${SGRAPHS_PLUGINLIB_INCLUDE_DIR} ${SGRAPHS_CLASS_LOADER_INCLUDE_DIR}
+    ${SGRAPHS_RCPPUTILS_INCLUDE_DIR} ${SGRAPHS_RCUTILS_INCLUDE_DIR} ${SGRAPHS_AMENT_INDEX_INCLUDE_DIR})
+  target_link_libraries(sgraphs_ros1_input PUBLIC sgraphs_agent_input
+    PRIVATE ${SGRAPHS_ROSBAG_STORAGE_LIBRARY} ${SGRAPHS_ROSTIME_LIBRARY}
+            ${SGRAPHS_ROSCPP_SERIALIZATION_LIBRARY} ${SGRAPHS_CPP_COMMON_LIBRARY})
+  sgraphs_warnings(sgraphs_ros1_input)
+endif()
+# ---- end ROS 1 bags ---------------------------------------------------------------------------
