@@ -39,7 +39,7 @@ foreach(var SGRAPHS_ROSBAG_INCLUDE_DIR SGRAPHS_PLUGINLIB_INCLUDE_DIR SGRAPHS_CLA
   endif()
 endforeach()
 if(sgraphs_ros1_found)
-  add_library(sgraphs_ros1_input ros/ros1_bag.cpp ros/ros1_serialization.cpp)
+  add_library(sgraphs_ros1_input ros/ros1_bag.cpp ros/ros1_bag_structure.cpp ros/ros1_serialization.cpp)
   target_include_directories(sgraphs_ros1_input SYSTEM PRIVATE
     ${SGRAPHS_ROSBAG_INCLUDE_DIR} ${SGRAPHS_PLUGINLIB_INCLUDE_DIR} ${SGRAPHS_CLASS_LOADER_INCLUDE_DIR}
     ${SGRAPHS_RCPPUTILS_INCLUDE_DIR} ${SGRAPHS_RCUTILS_INCLUDE_DIR} ${SGRAPHS_AMENT_INDEX_INCLUDE_DIR})

@@ -3,6 +3,7 @@
 // the first cloud's points, the odometry poses; then broken bags, each an InputError.
 #include "agent/input/ros/ros1_bag.hpp"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -12,11 +13,10 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <random>
 #include <string>
 #include <tuple>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "sim/dataset_io.hpp"
 #include "sim/ground_truth.hpp"
@@ -40,23 +40,30 @@ class BagFiles : public ::testing::Environment {
   void SetUp() override {
     const std::string python = SGRAPHS_ROS1_PYTHON;
     if (!run(quoted(python) + " -c 'import rosbag, sensor_msgs.msg, nav_msgs.msg' 2>/dev/null")) {
-      skip_reason = python + " cannot import rosbag, sensor_msgs, nav_msgs: python3-rosbag, python3-sensor-msgs "
-                    "and python3-nav-msgs are not installed (scripts/setup installs them)";
+      skip_reason =
+          python +
+          " cannot import rosbag, sensor_msgs, nav_msgs: python3-rosbag, python3-sensor-msgs "
+          "and python3-nav-msgs are not installed (scripts/setup installs them)";
       return;
     }
     dir = fs::temp_directory_path() / ("sgraphs_ros1_bag_test_" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    const std::string scenario = std::string(SGRAPHS_SOURCE_DIR) + "/configs/scenarios/construction_site.yaml";
-    ASSERT_TRUE(run(quoted(std::string(SGRAPHS_BIN_DIR) + "/sgraphs-sim") + " export --scenario " + quoted(scenario) +
-                    " --out " + quoted(dir / "ds") + " --scan-hz 0.5 >/dev/null"));
+    const std::string scenario =
+        std::string(SGRAPHS_SOURCE_DIR) + "/configs/scenarios/construction_site.yaml";
+    ASSERT_TRUE(run(quoted(std::string(SGRAPHS_BIN_DIR) + "/sgraphs-sim") + " export --scenario " +
+                    quoted(scenario) + " --out " + quoted(dir / "ds") +
+                    " --scan-hz 0.5 >/dev/null"));
     const auto write = [&](const char* name, const char* compression, double duration) {
-      ASSERT_TRUE(run(quoted(python) + " " + quoted(SGRAPHS_ROS1_WRITE_BAG) + " " + quoted(robotDir()) + " " +
-                      quoted(bag(name)) + " --compression " + compression + " --duration " +
-                      std::to_string(duration) + " >/dev/null"));
+      ASSERT_TRUE(run(quoted(python) + " " + quoted(SGRAPHS_ROS1_WRITE_BAG) + " " +
+                      quoted(robotDir()) + " " + quoted(bag(name)) + " --compression " +
+                      compression + " --duration " + std::to_string(duration) + " >/dev/null"));
     };
     write("plain", "none", kDuration);
     write("lz4", "lz4", kDuration);
     write("bz2", "bz2", kShortDuration);
+    ASSERT_TRUE(run(quoted(python) + " " + quoted(SGRAPHS_ROS1_WRITE_BAG) + " " +
+                    quoted(robotDir()) + " " + quoted(bag("finished")) +
+                    " --duration 1 --unfinished " + quoted(bag("unfinished")) + " >/dev/null"));
   }
   void TearDown() override {
     if (!dir.empty()) fs::remove_all(dir);
@@ -79,6 +86,17 @@ class Ros1Bags : public ::testing::Test {
 
   static std::string robotDir() { return files->robotDir(); }
   static std::string bag(const std::string& name) { return files->bag(name); }
+
+  static std::vector<char> bytesOf(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  static std::string writeBag(const std::string& name, const std::vector<char>& bytes) {
+    const std::string path = bag(name);
+    std::ofstream(path, std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    return path;
+  }
 
   // A copy of the plain bag's first `bytes` bytes.
   static std::string truncatedBag(std::size_t bytes) {
@@ -182,9 +200,9 @@ TEST_P(Ros1BagContents, FirstCloudHoldsTheDatasetScan) {
   EXPECT_EQ(cloud.row_step, 22u * cloud.width);
   ASSERT_EQ(cloud.data.size(), std::size_t{cloud.row_step});
   const std::vector<std::tuple<std::string, std::uint32_t, std::uint8_t>> fields{
-      {"x", 0, PointField::kFloat32},          {"y", 4, PointField::kFloat32},
-      {"z", 8, PointField::kFloat32},          {"intensity", 12, PointField::kFloat32},
-      {"ring", 16, PointField::kUint16},       {"time", 18, PointField::kFloat32}};
+      {"x", 0, PointField::kFloat32},    {"y", 4, PointField::kFloat32},
+      {"z", 8, PointField::kFloat32},    {"intensity", 12, PointField::kFloat32},
+      {"ring", 16, PointField::kUint16}, {"time", 18, PointField::kFloat32}};
   ASSERT_EQ(cloud.fields.size(), fields.size());
   for (std::size_t f = 0; f < fields.size(); ++f) {
     EXPECT_EQ(cloud.fields[f].name, std::get<0>(fields[f]));
@@ -204,7 +222,8 @@ TEST_P(Ros1BagContents, FirstCloudHoldsTheDatasetScan) {
     std::memcpy(&time, p + 18, sizeof(time));
     const auto& expected = scan.points_sensor[i];
     // The dataset's float32 values, through double and back: equal bit for bit.
-    if (xyzi[0] != static_cast<float>(expected.x()) || xyzi[1] != static_cast<float>(expected.y()) ||
+    if (xyzi[0] != static_cast<float>(expected.x()) ||
+        xyzi[1] != static_cast<float>(expected.y()) ||
         xyzi[2] != static_cast<float>(expected.z()) || xyzi[3] != scan.intensity[i] || ring > 15 ||
         !(time >= 0.0f && time <= 0.1f)) {
       ++mismatched;
@@ -262,14 +281,18 @@ TEST_F(Ros1Bags, MissingTopicListsTheTopicsPresent) {
   expectContains(e, "/imu (sensor_msgs/Imu)");
   expectContains(e, "/odom (nav_msgs/Odometry)");
   expectContains(e, "/velodyne_points (sensor_msgs/PointCloud2)");
-  expectContains(messageOf([&] { openRos1Bag(path, {"/velodyne_points", "/odometry"}); }), "'/odometry'");
+  expectContains(messageOf([&] {
+                   openRos1Bag(path, {"/velodyne_points", "/odometry"});
+                 }),
+                 "'/odometry'");
 }
 
 TEST_F(Ros1Bags, TopicOfAnotherTypeNamesBothTypes) {
   const std::string path = bag("plain");
   const std::string cloud = messageOf([&] { openRos1Bag(path, {"/odom", ""}); });
   expectContains(cloud, path);
-  expectContains(cloud, "topic '/odom' has type nav_msgs/Odometry, expected sensor_msgs/PointCloud2");
+  expectContains(cloud,
+                 "topic '/odom' has type nav_msgs/Odometry, expected sensor_msgs/PointCloud2");
   const std::string odometry = messageOf([&] { openRos1Bag(path, {"/velodyne_points", "/imu"}); });
   expectContains(odometry, "topic '/imu' has type sensor_msgs/Imu, expected nav_msgs/Odometry");
 }
@@ -307,6 +330,52 @@ TEST_F(Ros1Bags, TruncatedAnywhereIsAnInputError) {
   }
   const std::string path = truncatedBag(size - 1);
   expectContains(messageOf([&] { readAll(path, kTopics); }), "not a readable ROS 1 bag");
+}
+
+TEST_F(Ros1Bags, UnfinishedRecordingHasNoIndex) {
+  const std::string path = bag("unfinished");
+  const std::string e = messageOf([&] { openRos1Bag(path, kTopics); });
+  expectContains(e, path);
+  expectContains(e, "no index");
+  expectContains(e, "'/velodyne_points'");
+}
+
+TEST_F(Ros1Bags, RecordLengthPastTheEndOfTheFile) {
+  auto bytes = bytesOf(bag("plain"));
+  const std::uint32_t huge = 0x7FFFFFF0u;
+  std::memcpy(bytes.data() + 13, &huge, sizeof(huge));  // the bag header record's header_len
+  const std::string path = writeBag("corrupt", bytes);
+  const std::string e = messageOf([&] { openRos1Bag(path, kTopics); });
+  expectContains(e, path);
+  expectContains(e, "byte 13: record header of 2147483632 bytes runs past the end of the file");
+}
+
+// Damaged bytes in the record headers after the bag header's padding (the first chunk) and at
+// the end (the index): an InputError, or the bag reads (a value changed), never a crash or a read
+// past a buffer (the sanitizer run checks the latter). rosbag_storage alone over-reads on some of
+// these.
+TEST_F(Ros1Bags, DamagedRecordHeadersAreInputErrors) {
+  std::mt19937 rng(7);
+  for (const auto& [name, variants] : {std::pair<const char*, int>{"plain", 60}, {"lz4", 30}}) {
+    const auto original = bytesOf(bag(name));
+    int errors = 0;
+    for (int k = 0; k < variants; ++k) {
+      auto bytes = original;
+      for (int j = 0; j < 4; ++j) {
+        const std::size_t at = rng() % 2 ? 4096 + rng() % 4096 : bytes.size() - 1 - rng() % 4096;
+        bytes[at] = static_cast<char>(rng());
+      }
+      const std::string path = writeBag("damaged", bytes);
+      try {
+        readAll(path, kTopics);
+      } catch (const InputError& e) {
+        ++errors;
+        expectContains(e.what(), path);
+      }
+    }
+    EXPECT_GT(errors, variants / 10)
+        << name;  // much of the damage is found; the rest hits padding or values
+  }
 }
 
 }  // namespace

@@ -2,11 +2,11 @@
 // against messages written by the real sensor_msgs / nav_msgs classes.
 #include "agent/input/ros/ros1_serialization.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cstring>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "agent/input/ros/input_error.hpp"
 
@@ -93,7 +93,8 @@ TEST(Ros1Serialization, EveryTruncationIsAnInputError) {
     const auto bytes = is_cloud ? cloudBytes() : odometryBytes();
     for (std::size_t size = 0; size < bytes.size(); ++size) {
       // A copy of exactly `size` bytes, so a read past it is caught by ASan in the sanitizer run.
-      const std::vector<std::uint8_t> prefix(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(size));
+      const std::vector<std::uint8_t> prefix(bytes.begin(),
+                                             bytes.begin() + static_cast<std::ptrdiff_t>(size));
       try {
         if (is_cloud) {
           decodePointCloud2Ros1(prefix.data(), prefix.size(), "bag.bag, topic '/points'");
@@ -102,7 +103,8 @@ TEST(Ros1Serialization, EveryTruncationIsAnInputError) {
         }
         ADD_FAILURE() << "no error for " << size << " of " << bytes.size() << " bytes";
       } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(is_cloud ? "topic '/points'" : "topic '/odom'"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find(is_cloud ? "topic '/points'" : "topic '/odom'"),
+                  std::string::npos);
         EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
       }
     }

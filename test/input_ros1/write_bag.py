@@ -15,11 +15,13 @@ Topics:
                     odom, child_frame_id velodyne, the cloud's frame).
   /imu              sensor_msgs/Imu per frame, header only: a topic the reader must skip.
 Stamps and record times are --stamp-offset (s, integer) + the dataset's stamp_s.
-Prints `clouds N odometry M` on success.
+--unfinished COPY also copies the bag before it is closed (header without index_pos, like a
+recording that was killed). Prints `clouds N odometry M` on success.
 """
 import argparse
 import math
 import os
+import shutil
 import struct
 import sys
 
@@ -114,6 +116,8 @@ def main():
     parser.add_argument("--cloud-topic", default="/velodyne_points")
     parser.add_argument("--odom-topic", default="/odom")
     parser.add_argument("--frame-id", default="velodyne")
+    parser.add_argument("--unfinished", metavar="COPY",
+                        help="also copy the bag to COPY before closing it: a recording cut off (no index)")
     args = parser.parse_args()
 
     frames = read_frames(args.robot_dir)
@@ -136,6 +140,9 @@ def main():
             if has_scan and os.path.exists(scan_path):
                 bag.write(args.cloud_topic, cloud_message(scan_path, t, args.frame_id), t)
                 clouds += 1
+        if args.unfinished:
+            bag.flush()
+            shutil.copyfile(args.out, args.unfinished)
     print(f"clouds {clouds} odometry {odometry}")
 
 

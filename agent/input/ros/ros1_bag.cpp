@@ -2,11 +2,9 @@
 // instantiating the sensor_msgs / nav_msgs classes: their generated deserialisers resize a vector
 // to whatever length prefix the bytes hold before checking it fits (a corrupt length means a
 // multi-gigabyte allocation), and they would add two -dev packages for the same few fields. The
-// library still checks the bag's structure (records, chunks, compression, index).
+// library reads the records, chunks (decompressing them) and index, after
+// ros1_bag_structure.cpp has checked the record layout it trusts.
 #include "agent/input/ros/ros1_bag.hpp"
-
-#include <algorithm>
-#include <vector>
 
 #include <ros/exception.h>
 #include <ros/serialization.h>
@@ -14,6 +12,10 @@
 #include <rosbag/exceptions.h>
 #include <rosbag/view.h>
 
+#include <algorithm>
+#include <vector>
+
+#include "agent/input/ros/ros1_bag_structure.hpp"
 #include "agent/input/ros/ros1_serialization.hpp"
 
 namespace sgraphs::input::ros {
@@ -26,19 +28,21 @@ struct ExpectedTopic {
 };
 
 // Every connection (publisher) on the topic must carry the expected type.
-void checkTopic(const std::string& path, const std::vector<const rosbag::ConnectionInfo*>& connections,
+void checkTopic(const std::string& path,
+                const std::vector<const rosbag::ConnectionInfo*>& connections,
                 const ExpectedTopic& expected) {
   bool found = false;
   for (const auto* connection : connections) {
     if (connection->topic != expected.name) continue;
     found = true;
     if (connection->datatype != expected.datatype) {
-      throw InputError(path + ": topic '" + expected.name + "' has type " + connection->datatype + ", expected " +
-                       expected.datatype);
+      throw InputError(path + ": topic '" + expected.name + "' has type " + connection->datatype +
+                       ", expected " + expected.datatype);
     }
     if (connection->md5sum != expected.md5sum) {
-      throw InputError(path + ": topic '" + expected.name + "' has " + expected.datatype + " with md5sum " +
-                       connection->md5sum + ", expected " + expected.md5sum + " (another definition of the type)");
+      throw InputError(path + ": topic '" + expected.name + "' has " + expected.datatype +
+                       " with md5sum " + connection->md5sum + ", expected " + expected.md5sum +
+                       " (another definition of the type)");
     }
   }
   if (found) return;
@@ -64,6 +68,11 @@ class Ros1BagStream final : public MessageStream {
  public:
   Ros1BagStream(const std::string& path, const TopicNames& topics) : path_(path), topics_(topics) {
     try {
+      checkRos1BagStructure(path);
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + ", reading " + wantedTopics(topics));
+    }
+    try {
       bag_.open(path, rosbag::bagmode::Read);
       rosbag::View everything(bag_);
       const auto connections = everything.getConnections();
@@ -77,10 +86,13 @@ class Ros1BagStream final : public MessageStream {
       if (view_->size() > 0) duration_s_ = (view_->getEndTime() - view_->getBeginTime()).toSec();
       it_ = view_->begin();
     } catch (const rosbag::BagUnindexedException&) {
-      throw InputError(path + ": not a complete ROS 1 bag (no index: an unfinished recording; "
-                       "`rosbag reindex` repairs it), reading " + wantedTopics(topics));
+      throw InputError(path +
+                       ": not a complete ROS 1 bag (no index: an unfinished recording; "
+                       "`rosbag reindex` repairs it), reading " +
+                       wantedTopics(topics));
     } catch (const ::ros::Exception& e) {
-      throw InputError(path + ": not a readable ROS 1 bag (" + e.what() + "), reading " + wantedTopics(topics));
+      throw InputError(path + ": not a readable ROS 1 bag (" + e.what() + "), reading " +
+                       wantedTopics(topics));
     }
   }
 
@@ -96,7 +108,7 @@ class Ros1BagStream final : public MessageStream {
       ++it_;
     } catch (const ::ros::Exception& e) {
       throw InputError(path_ + (topic.empty() ? std::string() : ", topic '" + topic + "'") +
-                       ": the bag cannot be read here (" + e.what() + ")");
+                       ": cannot read the next message (" + e.what() + ")");
     }
     const std::string where = path_ + ", topic '" + topic + "'";
     if (topic == topics_.cloud) return decodePointCloud2Ros1(buffer_.data(), buffer_.size(), where);

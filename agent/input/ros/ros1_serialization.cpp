@@ -7,7 +7,8 @@
 namespace sgraphs::input::ros {
 namespace {
 
-static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "ROS 1 messages are read by memcpy (little-endian)");
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "ROS 1 messages are read by memcpy (little-endian)");
 
 // A cursor over one message's bytes; every read checks what is left first.
 class Reader {
@@ -33,15 +34,16 @@ class Reader {
   std::uint32_t arrayLength(std::size_t min_element_bytes, const char* field) {
     const auto length = value<std::uint32_t>(field);
     if (length > (size_ - pos_) / min_element_bytes) {
-      fail(field, std::to_string(length) + " elements do not fit in the " + std::to_string(size_ - pos_) +
-                      " bytes left");
+      fail(field, std::to_string(length) + " elements do not fit in the " +
+                      std::to_string(size_ - pos_) + " bytes left");
     }
     return length;
   }
 
   const std::uint8_t* take(std::size_t n, const char* field) {
     if (n > size_ - pos_) {
-      fail(field, "needs " + std::to_string(n) + " bytes, " + std::to_string(size_ - pos_) + " left");
+      fail(field,
+           "needs " + std::to_string(n) + " bytes, " + std::to_string(size_ - pos_) + " left");
     }
     const auto* p = data_ + pos_;
     pos_ += n;
@@ -57,8 +59,8 @@ class Reader {
 
  private:
   [[noreturn]] void fail(const char* field, const std::string& what) const {
-    throw InputError(where_ + ": message truncated at " + field + " (byte " + std::to_string(pos_) + " of " +
-                     std::to_string(size_) + "): " + what);
+    throw InputError(where_ + ": message truncated at " + field + " (byte " + std::to_string(pos_) +
+                     " of " + std::to_string(size_) + "): " + what);
   }
 
   const std::uint8_t* data_;
@@ -79,14 +81,16 @@ Header readHeader(Reader& in) {
 
 void checkStamp(const Header& header, const std::string& where) {
   if (header.stamp.sec < 0 || header.stamp.nanosec >= 1000000000u) {
-    throw InputError(where + ": header stamp " + std::to_string(static_cast<std::uint32_t>(header.stamp.sec)) +
-                     " s " + std::to_string(header.stamp.nanosec) + " ns is out of range");
+    throw InputError(where + ": header stamp " +
+                     std::to_string(static_cast<std::uint32_t>(header.stamp.sec)) + " s " +
+                     std::to_string(header.stamp.nanosec) + " ns is out of range");
   }
 }
 
 }  // namespace
 
-PointCloud2 decodePointCloud2Ros1(const std::uint8_t* data, std::size_t size, const std::string& where) {
+PointCloud2 decodePointCloud2Ros1(const std::uint8_t* data, std::size_t size,
+                                  const std::string& where) {
   Reader in(data, size, where);
   PointCloud2 cloud;
   cloud.header = readHeader(in);

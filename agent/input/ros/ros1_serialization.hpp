@@ -25,7 +25,8 @@ namespace sgraphs::input::ros {
 inline constexpr const char* kPointCloud2Ros1Md5 = "1158d486dd51d683ce2f1be655c3c181";
 inline constexpr const char* kOdometryRos1Md5 = "cd5e73d190d741a2f92e81eda573aca7";
 
-PointCloud2 decodePointCloud2Ros1(const std::uint8_t* data, std::size_t size, const std::string& where);
+PointCloud2 decodePointCloud2Ros1(const std::uint8_t* data, std::size_t size,
+                                  const std::string& where);
 Odometry decodeOdometryRos1(const std::uint8_t* data, std::size_t size, const std::string& where);
 
 }  // namespace sgraphs::input::ros
