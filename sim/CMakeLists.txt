@@ -12,7 +12,9 @@ add_library(sgraphs_sim
   dataset_io.cpp
   sensor_sources.cpp
   export.cpp
-  svg.cpp)
+  svg.cpp
+  gait.cpp
+  people.cpp)
 target_link_libraries(sgraphs_sim PUBLIC sgraphs_common sgraphs_agent_input yaml-cpp)
 # Scenario NAMEs resolve under the source tree by default (or $SGRAPHS_SCENARIO_DIR).
 target_compile_definitions(sgraphs_sim PRIVATE SGRAPHS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -111,10 +111,11 @@ CanonicalFrame canonicalFrame(const Space& space, const std::vector<Door>& doors
   return f;
 }
 
-void addClutter(Building& b, std::size_t index) {
+void addClutter(Building& b, std::size_t index, const RoundClutterSpec& round) {
   const Space& space = b.spaces[index];
   const ClutterSpec& spec = space.spec.clutter;
-  if (spec.boxes == 0 && spec.pillars == 0) return;
+  const bool has_round = space.spec.kind == SpaceKind::Room && (round.cylinders > 0 || round.spheres > 0);
+  if (spec.boxes == 0 && spec.pillars == 0 && !has_round) return;
   const CanonicalFrame f = canonicalFrame(space, b.doors, index);
   const std::uint64_t seed = spec.seed_given ? spec.seed : stableHash(space.spec.name, mixSeed(b.spec.seed));
   Rng rng(streamSeed(seed, "clutter", "room"));
@@ -183,6 +184,82 @@ void addClutter(Building& b, std::size_t index) {
       }
     }
   }
+  if (!has_round) return;
+  // Own stream: the boxes and pillars stay where they are without round clutter.
+  Rng round_rng(streamSeed(seed, "clutter", "round"));
+  for (int i = 0; i < round.cylinders + round.spheres; ++i) {
+    const bool cylinder = i < round.cylinders;
+    for (int attempt = 0; attempt < 50; ++attempt) {
+      const int wall = static_cast<int>(round_rng.uniform() * 4.0);
+      const double r = cylinder ? round_rng.uniform(0.15, 0.3) : round_rng.uniform(0.2, 0.35);
+      const double height = round_rng.uniform(0.4, 1.2), offset = round_rng.uniform(0.05, 0.3);
+      const double t = round_rng.uniform();
+      if (offset + 2 * r > band || !tryPlace(2 * r, 2 * r, offset, wall, t)) continue;
+      const Rect w = f.rectToWorld(placed.back());
+      const Eigen::Vector2d c = 0.5 * (w.min + w.max);
+      RoundObject o;
+      o.shape = cylinder ? RoundShape::Cylinder : RoundShape::Sphere;
+      o.radius = r;
+      o.height = cylinder ? height : 2 * r;
+      o.centre = Vector3(c.x(), c.y(), b.floorZ() + (cylinder ? 0.0 : r));
+      b.round.push_back(o);
+      break;
+    }
+  }
+}
+
+// Up to six pieces of a that lie outside cut (slabs below/above cut along each axis in turn).
+std::vector<Box> subtractBox(Box a, const Box& cut) {
+  std::vector<Box> pieces;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (cut.min[axis] > a.min[axis]) {
+      Box lo = a;
+      lo.max[axis] = cut.min[axis];
+      pieces.push_back(lo);
+      a.min[axis] = cut.min[axis];
+    }
+    if (cut.max[axis] < a.max[axis]) {
+      Box hi = a;
+      hi.min[axis] = cut.max[axis];
+      pieces.push_back(hi);
+      a.max[axis] = cut.max[axis];
+    }
+  }
+  return pieces;
+}
+
+// Moves the part of every wall box inside each glass band (the face's extent, one wall
+// thickness deep, between the band's heights) from boxes to glass.
+void cutGlass(Building& b, const std::vector<GlassSpec>& glass) {
+  const double t = b.spec.wall_thickness;
+  for (const auto& g : glass) {
+    const int index = b.findSpace(g.space);
+    if (index < 0) continue;  // checked when parsing
+    const SpaceSpec& sp = b.spaces[index].spec;
+    const bool ax = alongX(g.side);
+    const double line = faceLine(sp, g.side);
+    const double dir = ax ? outward(g.side).y() : outward(g.side).x();
+    const double c0 = std::min(line, line + dir * t), c1 = std::max(line, line + dir * t);
+    const double lo = ax ? sp.min.x() : sp.min.y(), hi = ax ? sp.max.x() : sp.max.y();
+    Box region;
+    region.min = ax ? Vector3(lo, c0, b.floorZ() + g.z_min) : Vector3(c0, lo, b.floorZ() + g.z_min);
+    region.max = ax ? Vector3(hi, c1, b.floorZ() + g.z_max) : Vector3(c1, hi, b.floorZ() + g.z_max);
+    std::vector<Box> kept;
+    for (const auto& box : b.boxes) {
+      const bool overlaps = box.surface == Surface::Wall && (box.min.array() < region.max.array() - kEps).all() &&
+                            (region.min.array() < box.max.array() - kEps).all();
+      if (!overlaps) {
+        kept.push_back(box);
+        continue;
+      }
+      Box pane = box;
+      pane.min = box.min.cwiseMax(region.min);
+      pane.max = box.max.cwiseMin(region.max);
+      b.glass.push_back(pane);
+      for (const auto& piece : subtractBox(box, region)) kept.push_back(piece);
+    }
+    b.boxes = std::move(kept);
+  }
 }
 
 }  // namespace
@@ -205,12 +282,16 @@ int Building::findSpace(const std::string& name) const {
 }
 
 bool Building::isFree(const Eigen::Vector2d& p, double clearance) const {
-  for (const auto& box : boxes) {
-    if (box.min.z() > floorZ() + spec.door_height - kEps) continue;  // lintels are overhead
-    const double dx = std::max({box.min.x() - p.x(), 0.0, p.x() - box.max.x()});
-    const double dy = std::max({box.min.y() - p.y(), 0.0, p.y() - box.max.y()});
-    if (dx * dx + dy * dy < clearance * clearance) return false;
+  for (const auto* list : {&boxes, &glass}) {
+    for (const auto& box : *list) {
+      if (box.min.z() > floorZ() + spec.door_height - kEps) continue;  // lintels are overhead
+      const double dx = std::max({box.min.x() - p.x(), 0.0, p.x() - box.max.x()});
+      const double dy = std::max({box.min.y() - p.y(), 0.0, p.y() - box.max.y()});
+      if (dx * dx + dy * dy < clearance * clearance) return false;
+    }
   }
+  for (const auto& o : round)
+    if ((o.centre.head<2>() - p).norm() < clearance + o.radius) return false;
   return true;
 }
 
@@ -310,7 +391,8 @@ Building buildBuilding(const Scenario& scenario) {
   }
   for (const auto& o : openings) addWallBox(b.boxes, o.along_x, o.lo, o.hi, o.line_in, o.line_out, zd, z1);
 
-  for (std::size_t i = 0; i < b.spaces.size(); ++i) addClutter(b, i);
+  cutGlass(b, scenario.effects.glass);
+  for (std::size_t i = 0; i < b.spaces.size(); ++i) addClutter(b, i, scenario.effects.round_clutter);
   return b;
 }
 

@@ -27,6 +27,15 @@ struct Box {
   Surface surface = Surface::Wall;
 };
 
+// Clutter that is not a box: a vertical cylinder standing on the floor, or a sphere.
+enum class RoundShape : std::uint8_t { Cylinder, Sphere };
+struct RoundObject {
+  RoundShape shape = RoundShape::Cylinder;
+  Vector3 centre = Vector3::Zero();  // m, world: cylinder: centre of its base; sphere: centre
+  double radius = 0.2;               // m
+  double height = 0.8;               // m, cylinder only
+};
+
 struct Segment2 {
   Eigen::Vector2d from = Eigen::Vector2d::Zero();  // m, world xy
   Eigen::Vector2d to = Eigen::Vector2d::Zero();
@@ -59,13 +68,15 @@ struct Building {
   BuildingSpec spec;
   std::vector<Space> spaces;
   std::vector<Door> doors;
-  std::vector<Box> boxes;
+  std::vector<Box> boxes;          // what the LiDAR sees
+  std::vector<RoundObject> round;  // what it sees too (effects.round_clutter)
+  std::vector<Box> glass;          // wall pieces it sees through (effects.glass); they still block the robot
 
   double floorZ() const { return spec.floor_z; }
   double ceilingZ() const { return spec.floor_z + spec.ceiling_height; }
   int spaceAt(const Eigen::Vector2d& p) const;       // index, or -1 outside every space
   int findSpace(const std::string& name) const;      // index, or -1
-  // True if no box below door height comes within `clearance` of p (m).
+  // True if no box, glass pane or round object below door height comes within `clearance` of p (m).
   bool isFree(const Eigen::Vector2d& p, double clearance) const;
 };
 

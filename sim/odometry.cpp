@@ -28,4 +28,15 @@ std::vector<Isometry3> simulateOdometry(const std::vector<Isometry3>& T_world_se
   return T_odom_sensor;
 }
 
+void reportImuAttitude(std::vector<Isometry3>& T_odom_sensor, const std::vector<Matrix3>& R_tilt, double sigma_rad,
+                       Rng& rng) {
+  for (std::size_t k = 0; k < T_odom_sensor.size() && k < R_tilt.size(); ++k) {
+    const double n_roll = rng.normal(sigma_rad), n_pitch = rng.normal(sigma_rad);
+    const Matrix3 R_yaw = Eigen::AngleAxisd(yawOf(T_odom_sensor[k]), Vector3::UnitZ()).toRotationMatrix();
+    const Matrix3 R_noise =
+        (Eigen::AngleAxisd(n_roll, Vector3::UnitX()) * Eigen::AngleAxisd(n_pitch, Vector3::UnitY())).toRotationMatrix();
+    T_odom_sensor[k].linear() = R_yaw * R_tilt[k] * R_noise;
+  }
+}
+
 }  // namespace sgraphs::sim

@@ -75,6 +75,59 @@ struct RobotSpec {
   OdometryNoise odometry;
 };
 
+// Effects that real systems face and the clean simulator leaves out (sim/README.md, "Effects").
+// Every one is off by default: a scenario without `effects:` gives bit-identical scans.
+struct SwayAxis {
+  double amplitude_deg = 0.0;  // deg, peak
+  double frequency_hz = 2.0;   // Hz
+};
+
+// Roll and pitch of a legged robot's body while it walks (a sine per axis, phase per robot).
+struct SwaySpec {
+  SwayAxis roll, pitch;
+  double imu_sigma_deg = 0.05;  // deg: white noise on the attitude the odometry reports
+  bool enabled() const { return roll.amplitude_deg > 0.0 || pitch.amplitude_deg > 0.0; }
+};
+
+// Walls that deviate from their plane: delta = A sin(2 pi u / L + phi) sin(2 pi z / L + psi)
+// along the face normal (u along the wall, z height; phases from the face's position).
+struct WallReliefSpec {
+  double amplitude = 0.0;   // m, peak
+  double wavelength = 1.5;  // m
+};
+
+// Non-box clutter per room (not corridors), placed in the band along the walls like boxes.
+struct RoundClutterSpec {
+  int cylinders = 0;  // bins, plant pots, stools: r 0.15-0.3 m, h 0.4-1.2 m
+  int spheres = 0;    // round chairs, bushes: r 0.2-0.35 m, resting on the floor
+};
+
+// A glass band in one wall of a space: rays pass through it (no return from the pane).
+struct GlassSpec {
+  std::string space;
+  Side side = Side::South;
+  double z_min = 0.9;  // m above the floor
+  double z_max = 2.0;  // m above the floor
+};
+
+// People walking straight back and forth along a space's long axis (vertical cylinders).
+struct PeopleSpec {
+  int count = 0;
+  double speed = 1.2;    // m/s
+  double radius = 0.25;  // m
+  double height = 1.8;   // m
+  std::vector<std::string> spaces;  // where they walk; empty = corridors first, then rooms
+};
+
+struct EffectsSpec {
+  bool motion_distortion = false;  // each azimuth step cast from the pose at its time in the sweep
+  SwaySpec sway;
+  WallReliefSpec wall_relief;
+  RoundClutterSpec round_clutter;
+  std::vector<GlassSpec> glass;
+  PeopleSpec people;
+};
+
 struct Scenario {
   std::string name;
   std::string source;  // file it was read from (for messages)
@@ -82,6 +135,7 @@ struct Scenario {
   std::string octree_file;        // world.octree: a real building as an OctoMap .bt (no rooms)
   std::vector<SpaceSpec> spaces;  // rooms and corridors
   std::vector<RobotSpec> robots;
+  EffectsSpec effects;
 
   const SpaceSpec* findSpace(const std::string& name) const;
   const RobotSpec* findRobot(const std::string& name) const;

@@ -29,6 +29,11 @@ class SimSource final : public SensorSource {
     return f;
   }
   PointCloud scan(const SensorFrame& frame) override { return sim_.scan(run_, frame.index).points_sensor; }
+  // Times only with motion distortion on (otherwise every point is at the frame's pose).
+  input::TimedScan timedScan(const SensorFrame& frame) override {
+    Scan s = sim_.scan(run_, frame.index);
+    return {std::move(s.points_sensor), std::move(s.time_s)};
+  }
   const std::string& robot() const override { return name_; }
   double duration_s() const override { return run_.duration_s(); }
 
