@@ -10,21 +10,6 @@
 namespace sgraphs::sim {
 namespace {
 
-// Distance from p to the nearest box surface or the floor/ceiling plane.
-double distanceToSurfaces(const Building& b, const Vector3& p) {
-  double best = std::min(std::abs(p.z() - b.floorZ()), std::abs(p.z() - b.ceilingZ()));
-  for (const auto& box : b.boxes) {
-    const Vector3 below = (box.min - p).cwiseMax(0.0), above = (p - box.max).cwiseMax(0.0);
-    const Vector3 outside = below + above;
-    if (outside.squaredNorm() > 0) {
-      best = std::min(best, outside.norm());
-    } else {  // inside: distance to the nearest face
-      best = std::min(best, std::min((p - box.min).minCoeff(), (box.max - p).minCoeff()));
-    }
-  }
-  return best;
-}
-
 // Distance from p to a ground-truth wall (within its segments' extent), or infinity.
 double distanceToGtWalls(const GroundTruth& gt, const Vector3& p) {
   double best = std::numeric_limits<double>::infinity();
@@ -62,7 +47,7 @@ TEST_F(LidarScan, Vlp16ScanPointsLieOnTheBuiltSurfacesWithinNoise) {
     double sum_sq = 0.0;
     for (const auto& p_sensor : scan.points_sensor) {
       const Vector3 p_world = run.T_world_sensor[k] * p_sensor;
-      const double d = distanceToSurfaces(sim_->building(), p_world);
+      const double d = test::distanceToSurfaces(sim_->building(), p_world);
       ASSERT_LT(d, 6.0 * model.range_sigma) << "frame " << k << " point " << p_world.transpose();
       sum_sq += d * d;
     }
@@ -105,7 +90,7 @@ TEST_F(LidarScan, Hdl64HasSixtyFourRingsAndFourTimesThePoints) {
   const Scan scan = simulateScan(sim_->world(), run.T_world_sensor[100], model, rng);
   EXPECT_NEAR(scan.points_sensor.size() / (64.0 * model.azimuth_steps), 1.0 - model.dropout, 0.02);
   for (std::size_t i = 0; i < scan.points_sensor.size(); i += 97)
-    EXPECT_LT(distanceToSurfaces(sim_->building(), run.T_world_sensor[100] * scan.points_sensor[i]), 0.1);
+    EXPECT_LT(test::distanceToSurfaces(sim_->building(), run.T_world_sensor[100] * scan.points_sensor[i]), 0.1);
 }
 
 TEST_F(LidarScan, SameSeedAndFrameGiveTheSameScanAnotherSeedDiffers) {

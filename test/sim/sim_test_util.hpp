@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sim/box_world.hpp"
+#include "sim/building.hpp"
 #include "sim/scenario.hpp"
 
 namespace sgraphs::sim::test {
@@ -54,6 +55,21 @@ inline double bruteForceRange(const std::vector<Box>& boxes, double floor_z, dou
     }
     if (!miss && tmin <= tmax && tmin > 0.0) best = std::min(best, tmin);
   }
+  return best;
+}
+
+// Distance from p to the surface of one box (m).
+inline double distanceToBox(const Box& box, const Vector3& p) {
+  const Vector3 below = (box.min - p).cwiseMax(0.0), above = (p - box.max).cwiseMax(0.0);
+  const Vector3 outside = below + above;
+  if (outside.squaredNorm() > 0) return outside.norm();
+  return std::min((p - box.min).minCoeff(), (box.max - p).minCoeff());  // inside: the nearest face
+}
+
+// Distance from p to the nearest box surface or the floor/ceiling plane.
+inline double distanceToSurfaces(const Building& b, const Vector3& p) {
+  double best = std::min(std::abs(p.z() - b.floorZ()), std::abs(p.z() - b.ceilingZ()));
+  for (const auto& box : b.boxes) best = std::min(best, distanceToBox(box, p));
   return best;
 }
 
