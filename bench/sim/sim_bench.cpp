@@ -38,6 +38,22 @@ void BM_ScanHdl64(benchmark::State& state) { scan(state, LidarKind::Hdl64); }
 BENCHMARK(BM_ScanVlp16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScanHdl64)->Unit(benchmark::kMillisecond);
 
+// The same frames through Simulation::scan with every effect on (construction_site_real: each
+// azimuth step from its own pose, people, round clutter, glass, wall relief).
+void BM_ScanVlp16AllEffects(benchmark::State& state) {
+  static const Simulation sim(loadScenario("construction_site_real"), 1);
+  const RobotRun& run = *sim.robot("a");
+  std::size_t k = 0, points = 0;
+  for (auto _ : state) {
+    const Scan s = sim.scan(run, (k * 97) % run.frames());
+    points += s.points_sensor.size();
+    benchmark::DoNotOptimize(s.points_sensor.data());
+    ++k;
+  }
+  state.counters["points"] = benchmark::Counter(static_cast<double>(points) / k);
+}
+BENCHMARK(BM_ScanVlp16AllEffects)->Unit(benchmark::kMillisecond);
+
 // The grid's cell size (m, Arg / 10): a cell must be small enough to hold few boxes and large
 // enough that rays cross few cells.
 void BM_ScanVlp16CellSize(benchmark::State& state) {
