@@ -15,6 +15,31 @@ std::string scanFileName(std::size_t index) {
   return name;
 }
 
+std::string scanTimesFileName(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06zu.times", index);
+  return name;
+}
+
+bool writeScanTimes(const std::vector<float>& time_s, const std::string& path, std::string* error) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  bool ok = f != nullptr;
+  if (ok && !time_s.empty()) ok = std::fwrite(time_s.data(), sizeof(float), time_s.size(), f) == time_s.size();
+  if (f) ok = (std::fclose(f) == 0) && ok;
+  if (!ok && error) *error = "cannot write " + path;
+  return ok;
+}
+
+bool readScanTimes(const std::string& path, std::vector<float>& time_s) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamsize bytes = in.tellg();
+  if (bytes < 0 || bytes % 4 != 0) return false;
+  time_s.assign(static_cast<std::size_t>(bytes) / sizeof(float), 0.0f);
+  in.seekg(0);
+  return static_cast<bool>(in.read(reinterpret_cast<char*>(time_s.data()), bytes));
+}
+
 bool writeKittiScan(const Scan& scan, const std::string& path, std::string* error) {
   std::vector<float> data;
   data.reserve(scan.points_sensor.size() * 4);

@@ -6,6 +6,8 @@
 //                    odometry.tum is frame k and has a scan iff scans/<k>.bin exists)
 //   scans/NNNNNN.bin KITTI layout: float32 x y z intensity per point, sensor frame, named by
 //                    the six-digit frame index
+//   scans/NNNNNN.times (optional, motion-distorted scans only) float32 per point, in the .bin's
+//                    order: seconds after the frame's stamp
 #pragma once
 
 #include <string>
@@ -15,11 +17,15 @@
 
 namespace sgraphs::sim {
 
-std::string scanFileName(std::size_t index);  // "000123.bin"
+std::string scanFileName(std::size_t index);       // "000123.bin"
+std::string scanTimesFileName(std::size_t index);  // "000123.times"
 
 bool writeKittiScan(const Scan& scan, const std::string& path, std::string* error = nullptr);
 // Returns false if the file is missing, unreadable or not a multiple of 16 bytes.
 bool readKittiScan(const std::string& path, Scan& scan);
+bool writeScanTimes(const std::vector<float>& time_s, const std::string& path, std::string* error = nullptr);
+// Returns false if the file is missing, unreadable or not a multiple of 4 bytes.
+bool readScanTimes(const std::string& path, std::vector<float>& time_s);
 
 struct FrameEntry {
   std::size_t index = 0;

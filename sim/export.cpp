@@ -44,8 +44,11 @@ ExportResult exportDataset(const Simulation& sim, const std::string& out_dir, co
       if (!has_scan) continue;
       const Scan scan = sim.scan(run, k);
       if (!writeKittiScan(scan, (dir / "scans" / scanFileName(k)).string(), &result.error)) return result;
+      if (!scan.time_s.empty() &&
+          !writeScanTimes(scan.time_s, (dir / "scans" / scanTimesFileName(k)).string(), &result.error))
+        return result;
       ++result.scans_written;
-      result.bytes_written += scan.points_sensor.size() * 16;
+      result.bytes_written += scan.points_sensor.size() * 16 + scan.time_s.size() * 4;
     }
     if (!writeFrameIndex(index, (dir / "frames.txt").string(), &result.error)) return result;
   }

@@ -84,6 +84,13 @@ class DatasetSource final : public SensorSource {
     if (!readKittiScan(scanPath(frame.index), s)) return {};
     return std::move(s.points_sensor);
   }
+  // Times from scans/NNNNNN.times where it exists and has one per point; otherwise none.
+  input::TimedScan timedScan(const SensorFrame& frame) override {
+    input::TimedScan timed{scan(frame), {}};
+    const std::string times = (fs::path(dir_) / "scans" / scanTimesFileName(frame.index)).string();
+    if (!readScanTimes(times, timed.time_s) || timed.time_s.size() != timed.points_sensor.size()) timed.time_s.clear();
+    return timed;
+  }
   const std::string& robot() const override { return name_; }
   double duration_s() const override { return duration_; }
 

@@ -7,6 +7,9 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/dataset_io.hpp"
+#include "sim/export.hpp"
+#include "sim/sensor_sources.hpp"
 #include "sim/simulation.hpp"
 #include "sim_test_util.hpp"
 
@@ -136,6 +139,32 @@ TEST(Effects, MotionDistortionCastsEachAzimuthFromItsOwnPose) {
   }
   EXPECT_GT(early, 10u);
   EXPECT_GT(late, 10u);
+}
+
+TEST(Effects, ExportWritesPerPointTimesAndTheDatasetSourceReturnsThem) {
+  Scenario s = constructionSite();
+  s.effects.motion_distortion = true;
+  const Simulation sim(s, 3, "a");
+  const test::TempDir dir("effects_export");
+  const ExportResult r = exportDataset(sim, dir.str(), {0.2, true});
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto source = makeDatasetSource((dir.path / "a").string());
+  std::size_t frames = 0;
+  while (const auto frame = source->next()) {
+    const input::TimedScan timed = source->timedScan(*frame);
+    const Scan expected = sim.scan(*sim.robot("a"), frame->index);
+    ASSERT_EQ(timed.points_sensor.size(), expected.points_sensor.size());
+    ASSERT_EQ(timed.time_s, expected.time_s);
+    ++frames;
+  }
+  EXPECT_GT(frames, 20u);
+  // Without motion distortion there are no times files and no times.
+  const Simulation clean(constructionSite(), 3, "a");
+  const test::TempDir clean_dir("effects_export_clean");
+  ASSERT_TRUE(exportDataset(clean, clean_dir.str(), {0.2, true}).ok);
+  EXPECT_FALSE(std::filesystem::exists(clean_dir.path / "a" / "scans" / scanTimesFileName(0)));
+  const auto clean_source = makeDatasetSource((clean_dir.path / "a").string());
+  EXPECT_TRUE(clean_source->timedScan(*clean_source->next()).time_s.empty());
 }
 
 TEST(Effects, MotionDistortionWhileTurningKeepsPointsOnTheBuilding) {
