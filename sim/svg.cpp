@@ -79,6 +79,17 @@ std::string renderSvg(const Simulation& sim) {
       << num((box.max - box.min).x() * scale) << "\" height=\"" << num((box.max - box.min).y() * scale)
       << "\" fill=\"" << fill << "\"/>\n";
   }
+  for (const auto& pane : b.glass)  // drawn over the wall below it
+    s << "<rect x=\"" << X(pane.min.x()) << "\" y=\"" << Y(pane.max.y()) << "\" width=\""
+      << num((pane.max - pane.min).x() * scale) << "\" height=\"" << num((pane.max - pane.min).y() * scale)
+      << "\" fill=\"#7fc8f0\"/>\n";
+  for (const auto& o : b.round)
+    s << "<circle cx=\"" << X(o.centre.x()) << "\" cy=\"" << Y(o.centre.y()) << "\" r=\"" << num(o.radius * scale)
+      << "\" fill=\"#b09060\"/>\n";
+  for (const auto& w : sim.walkers())
+    s << "<line x1=\"" << X(w.from.x()) << "\" y1=\"" << Y(w.from.y()) << "\" x2=\"" << X(w.to.x()) << "\" y2=\""
+      << Y(w.to.y()) << "\" stroke=\"#999\" stroke-width=\"" << num(2 * w.radius * scale)
+      << "\" stroke-opacity=\"0.3\" stroke-linecap=\"round\"/>\n";
   for (const auto& sp : b.spaces) {
     s << "<text x=\"" << X(sp.centre().x()) << "\" y=\"" << Y(sp.centre().y())
       << "\" font-family=\"sans-serif\" font-size=\"14\" text-anchor=\"middle\" fill=\"#555\">" << sp.spec.name
