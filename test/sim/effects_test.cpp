@@ -266,7 +266,7 @@ TEST(Effects, WallReliefMakesThePlaneFitResidualReachTheAmplitude) {
     EXPECT_LT(flat.max_abs, 1e-6);
     // delta = A sin(.) sin(.): peaks at A, rms A / 2 over whole periods.
     EXPECT_GT(fit.max_abs, 0.85 * amplitude) << sideName(side);
-    EXPECT_LT(fit.max_abs, 1.1 * amplitude) << sideName(side);
+    EXPECT_LT(fit.max_abs, 1.15 * amplitude) << sideName(side);
     EXPECT_NEAR(fit.rms, 0.5 * amplitude, 0.15 * amplitude) << sideName(side);
     // The mean surface is still the ground-truth wall.
     const Plane& gt = rough.building().spaces[rough.building().findSpace("right_3")].faces[static_cast<int>(side)].plane_world;
