@@ -141,6 +141,24 @@ TEST(Effects, MotionDistortionCastsEachAzimuthFromItsOwnPose) {
   EXPECT_GT(late, 10u);
 }
 
+TEST(Effects, SweepPoseRunsFromThisFramesPoseToTheNextWithTheSway) {
+  Scenario s = constructionSite();
+  s.effects.motion_distortion = true;
+  s.effects.sway.roll = {1.5, 1.9};
+  s.effects.sway.pitch = {1.0, 2.2};
+  const Simulation sim(s, 1);
+  const RobotRun& run = *sim.robot("b");
+  for (std::size_t k = 0; k + 1 < run.frames(); k += 37) {
+    const Isometry3 end = run.T_world_sensor_at(k, 0.1 - 1e-9);
+    EXPECT_LT((end.translation() - run.T_world_sensor[k + 1].translation()).norm(), 1e-6) << k;
+    EXPECT_LT(Eigen::AngleAxisd(end.linear().transpose() * run.T_world_sensor[k + 1].linear()).angle(), 1e-6) << k;
+    // Half-way, the sway is the one at that time, not the mean of the two frames'.
+    const Isometry3 mid = run.T_world_sensor_at(k, 0.05);
+    const Matrix3 tilt = swayRotation(run.sway, run.sway_phase, RobotRun::stamp(k) + 0.05);
+    EXPECT_LT(std::abs((mid.linear() * Vector3::UnitZ()).z() - (tilt * Vector3::UnitZ()).z()), 1e-9) << k;
+  }
+}
+
 TEST(Effects, ExportWritesPerPointTimesAndTheDatasetSourceReturnsThem) {
   Scenario s = constructionSite();
   s.effects.motion_distortion = true;
