@@ -194,6 +194,7 @@ SwayAxis parseSwayAxis(const Parser& p, const YAML::Node& node, const std::strin
   a.amplitude_deg = p.getOr<double>(node, "amplitude_deg", where, a.amplitude_deg);
   if (!(a.amplitude_deg >= 0.0 && a.amplitude_deg <= 20.0)) p.fail(where + ".amplitude_deg", "must be in [0, 20]");
   a.frequency_hz = p.positive(node, "frequency_hz", where, a.frequency_hz);
+  if (!(a.frequency_hz <= 50.0)) p.fail(where + ".frequency_hz", "must be at most 50 Hz");
   return a;
 }
 
@@ -219,6 +220,8 @@ EffectsSpec parseEffects(const Parser& p, const YAML::Node& node, const Scenario
     if (!(e.wall_relief.amplitude >= 0.0 && e.wall_relief.amplitude < 0.5 * s.building.wall_thickness))
       p.fail(w + ".amplitude", "must be in [0, half the wall thickness)");
     e.wall_relief.wavelength = p.positive(n, "wavelength", w, e.wall_relief.wavelength);
+    if (!(e.wall_relief.wavelength >= 0.05 && e.wall_relief.wavelength <= 1000.0))
+      p.fail(w + ".wavelength", "must be in [0.05, 1000] m");
   }
   if (node["round_clutter"]) {
     const YAML::Node n = node["round_clutter"];
@@ -226,7 +229,9 @@ EffectsSpec parseEffects(const Parser& p, const YAML::Node& node, const Scenario
     p.checkKeys(n, w, {"cylinders", "spheres"});
     e.round_clutter.cylinders = p.getOr<int>(n, "cylinders", w, 0);
     e.round_clutter.spheres = p.getOr<int>(n, "spheres", w, 0);
-    if (e.round_clutter.cylinders < 0 || e.round_clutter.spheres < 0) p.fail(w, "counts must be >= 0");
+    if (e.round_clutter.cylinders < 0 || e.round_clutter.spheres < 0 || e.round_clutter.cylinders > 100 ||
+        e.round_clutter.spheres > 100)
+      p.fail(w, "counts must be in [0, 100] per room");
   }
   if (node["glass"]) {
     const YAML::Node list = node["glass"];
@@ -251,8 +256,9 @@ EffectsSpec parseEffects(const Parser& p, const YAML::Node& node, const Scenario
     p.checkKeys(n, w, {"count", "speed", "radius", "height", "spaces"});
     auto& pp = e.people;
     pp.count = p.getOr<int>(n, "count", w, pp.count);
-    if (pp.count < 0) p.fail(w + ".count", "must be >= 0");
+    if (pp.count < 0 || pp.count > 1000) p.fail(w + ".count", "must be in [0, 1000]");
     pp.speed = p.positive(n, "speed", w, pp.speed);
+    if (!(pp.speed <= 10.0)) p.fail(w + ".speed", "must be at most 10 m/s");
     pp.radius = p.positive(n, "radius", w, pp.radius);
     pp.height = p.positive(n, "height", w, pp.height);
     pp.spaces = p.getOr<std::vector<std::string>>(n, "spaces", w, {});

@@ -452,6 +452,13 @@ robots: [{name: a, start: {position: [2.5, 2.0]}, rooms: [r]}]
   EXPECT_NE(error("effects: {glass: [{space: r, side: east, z_min: 2, z_max: 1}]}").find("z_min < z_max"),
             std::string::npos);
   EXPECT_NE(error("effects: {people: {count: -1}}").find("effects.people.count"), std::string::npos);
+  EXPECT_NE(error("effects: {people: {count: 2, speed: .inf}}").find("effects.people.speed"), std::string::npos);
+  EXPECT_NE(error("effects: {round_clutter: {cylinders: 1000000}}").find("effects.round_clutter: counts"),
+            std::string::npos);
+  EXPECT_NE(error("effects: {wall_relief: {amplitude: 0.01, wavelength: 1e-300}}").find("effects.wall_relief.wavelength"),
+            std::string::npos);
+  EXPECT_NE(error("effects: {people: {spaces: [r, nowhere]}}").find("effects.people.spaces: unknown room or corridor 'nowhere'"),
+            std::string::npos);
   EXPECT_NE(error("effects: {motion_distortion: maybe}").find("effects.motion_distortion: has the wrong type"),
             std::string::npos);
   EXPECT_EQ(error("effects: {motion_distortion: true, people: {count: 2}}"), "no error");
