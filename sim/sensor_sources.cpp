@@ -29,6 +29,11 @@ class SimSource final : public SensorSource {
     return f;
   }
   PointCloud scan(const SensorFrame& frame) override { return sim_.scan(run_, frame.index).points_sensor; }
+  // Times only with motion distortion on (otherwise every point is at the frame's pose).
+  input::TimedScan timedScan(const SensorFrame& frame) override {
+    Scan s = sim_.scan(run_, frame.index);
+    return {std::move(s.points_sensor), std::move(s.time_s)};
+  }
   const std::string& robot() const override { return name_; }
   double duration_s() const override { return run_.duration_s(); }
 
@@ -78,6 +83,13 @@ class DatasetSource final : public SensorSource {
     Scan s;
     if (!readKittiScan(scanPath(frame.index), s)) return {};
     return std::move(s.points_sensor);
+  }
+  // Times from scans/NNNNNN.times where it exists and has one per point; otherwise none.
+  input::TimedScan timedScan(const SensorFrame& frame) override {
+    input::TimedScan timed{scan(frame), {}};
+    const std::string times = (fs::path(dir_) / "scans" / scanTimesFileName(frame.index)).string();
+    if (!readScanTimes(times, timed.time_s) || timed.time_s.size() != timed.points_sensor.size()) timed.time_s.clear();
+    return timed;
   }
   const std::string& robot() const override { return name_; }
   double duration_s() const override { return duration_; }
