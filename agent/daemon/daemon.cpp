@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/daemon/fault_stats.hpp"
+#include "agent/input/ros/input_error.hpp"
 #include "agent/daemon/synthetic.hpp"
 
 namespace sgraphs::agent {
@@ -86,13 +87,22 @@ double Daemon::replayClock() const {
 void Daemon::playInput() {
   if (!session_ || input_ended_s_ >= 0.0) return;
   constexpr double kInputSliceS = 0.05;
-  if (config_.input.rate <= 0.0) {
-    session_->step();
-  } else {
-    const double now = replayClock();
-    const double slice_end = uptime() + kInputSliceS;
-    while (!session_->ended() && session_->nextStamp() <= now && uptime() < slice_end)
+  try {
+    if (config_.input.rate <= 0.0) {
       session_->step();
+    } else {
+      const double now = replayClock();
+      const double slice_end = uptime() + kInputSliceS;
+      while (!session_->ended() && session_->nextStamp() <= now && uptime() < slice_end)
+        session_->step();
+    }
+  } catch (const input::InputError& e) {
+    // Bad data mid-recording: what was mapped so far is kept and written, then the daemon stops.
+    input_error_ = std::string("input: ") + e.what();
+    spdlog::error("{}", input_error_);
+    session_->finish();
+    input_ended_s_ = uptime();
+    return;
   }
   if (session_->ended()) {
     session_->finish();
@@ -137,7 +147,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
       next_state = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(config_.agent.state_period_s));
     }
-    if (lingeredEnough()) break;
+    if (lingeredEnough() || !input_error_.empty()) break;
     // Wait for events until the next thing is due; while replaying as fast as possible or
     // behind the replay clock, only drain what is queued.
     const bool busy = session_ && input_ended_s_ < 0.0 &&

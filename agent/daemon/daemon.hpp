@@ -28,8 +28,11 @@ class Daemon {
   ~Daemon();
 
   // Runs until `stop` is set or, once the input has ended, agent.linger_s has passed since
-  // the last peer stopped mapping (at most agent.linger_max_s).
+  // the last peer stopped mapping (at most agent.linger_max_s), or until the input fails
+  // (an InputError while playing: the outputs so far are written, inputError() says why).
   void run(const std::atomic<bool>& stop);
+  // What ended the input early ("" when it did not): sgraphs-agent exits 3 with it.
+  const std::string& inputError() const { return input_error_; }
 
  private:
   void handle(Event&& event);
@@ -60,6 +63,7 @@ class Daemon {
   std::unique_ptr<Session> session_;  // input.type sim | dataset
   std::set<std::string> geometry_requested_;  // peers whose first room we asked for
   double input_ended_s_ = -1.0;               // uptime at which the input ended; <0 = running
+  std::string input_error_;                   // the input failed while playing: why
   double peer_mapping_s_ = -1.0;              // uptime of the last status of a peer still mapping
   double clock_start_unix_s_ = 0.0;           // wall-clock instant of robot time 0
   std::unique_ptr<StateStore> state_store_;   // agent.state_dir set

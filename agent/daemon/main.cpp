@@ -1,6 +1,6 @@
 // sgraphs-agent: one robot's Multi S-Graphs daemon.
 // Lifecycle: signals, config, logging from config, construct, run, stop in reverse order.
-// Exit codes: 0 clean stop, 2 bad config, 3 failed start.
+// Exit codes: 0 clean stop, 2 bad config, 3 failed start or the input failed while playing.
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   app.add_option("--set,-s", overrides, "Override one key: --set dds.domain_id=7 (repeatable)");
   app.add_flag("--print-defaults", print_config,
                "Print every key with its default and help (configs/agent.yaml) and exit");
-  app.footer("Exit codes: 0 clean stop, 2 bad config, 3 failed start.");
+  app.footer("Exit codes: 0 clean stop, 2 bad config, 3 failed start or bad input data.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -97,7 +97,12 @@ int main(int argc, char** argv) {
     return kExitFailedStart;
   }
   daemon->run(g_stop);
+  const std::string input_error = daemon->inputError();
   daemon.reset();
+  if (!input_error.empty()) {
+    spdlog::error("stopped: {}", input_error);
+    return kExitFailedStart;
+  }
   spdlog::info("stopped cleanly");
   return 0;
 }
