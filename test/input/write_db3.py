@@ -43,12 +43,12 @@ def point_cloud2(ns, raw):
     out = bytearray()
     for k in range(n):
         x, y, z, i = struct.unpack_from("<4f", raw, 16 * k)
-        out += struct.pack("<4fIH2x", x, y, z, i, 0, 0)
+        out += struct.pack("<4fI", x, y, z, i, 0)
     c = Cdr()
     c.header(ns, "os_sensor")
     c.put("I", 1)
     c.put("I", n)
-    fields = [("x", 0, 7), ("y", 4, 7), ("z", 8, 7), ("intensity", 12, 7), ("t", 16, 6), ("ring", 20, 4)]
+    fields = [("x", 0, 7), ("y", 4, 7), ("z", 8, 7), ("intensity", 12, 7), ("t", 16, 6)]
     c.put("I", len(fields))
     for name, offset, datatype in fields:
         c.string(name)
@@ -56,8 +56,8 @@ def point_cloud2(ns, raw):
         c.put("B", datatype)
         c.put("I", 1)
     c.put("B", 0)
-    c.put("I", 24)
-    c.put("I", 24 * n)
+    c.put("I", 20)
+    c.put("I", 20 * n)
     c.put("I", len(out))
     c.b += out
     c.put("B", 1)
@@ -132,8 +132,8 @@ def main():
     if a.backwards:
         clouds = [i for i, r in enumerate(rows) if r[0] == 1]
         i, j = clouds[2], clouds[3]
-        # The later cloud's message carries the earlier stamp, recorded at its own time.
-        rows[j] = (1, rows[j][1], rows[i][2])
+        # Each of the two clouds recorded at the other's time: the later stamp comes first.
+        rows[i], rows[j] = (1, rows[i][1], rows[j][2]), (1, rows[j][1], rows[i][2])
     con.executemany("INSERT INTO messages(topic_id, timestamp, data) VALUES (?, ?, ?)", rows)
     con.commit()
     con.close()

@@ -10,12 +10,12 @@
 // (T_base_lidar a translation). Clouds: the frames with a scan whose stamp is listed in
 // --frames (one stamp in seconds per line, first column; default every scan), Ouster-like
 // layout: float32 x y z intensity, uint32 t (ns after the header stamp; 0: the simulated sweep
-// is instantaneous), uint16 ring (0). Header stamps: --epoch + the frame's stamp.
+// is instantaneous). Header stamps: --epoch + the frame's stamp.
 import { McapWriter } from "@mcap/core";
 import { open } from "node:fs/promises";
 import { readFileSync, existsSync } from "node:fs";
 import path from "node:path";
-import lz4 from "lz4js";
+import { compressFrameSync } from "lz4-napi";
 import * as zstd from "@foxglove/wasm-zstd";
 
 function parseArgs(argv) {
@@ -60,13 +60,13 @@ class CdrWriter {
   result() { return this.bytes.slice(0, this.pos); }
 }
 
-const kFloat32 = 7, kUint32 = 6, kUint16 = 4;
+const kFloat32 = 7, kUint32 = 6;
 
 function pointCloud2(sec, nanosec, points, withXyz) {
   const n = points.length / 4;
   const fields = withXyz ? [["x", 0, kFloat32], ["y", 4, kFloat32], ["z", 8, kFloat32]] : [];
-  fields.push(["intensity", 12, kFloat32], ["t", 16, kUint32], ["ring", 20, kUint16]);
-  const step = 24;
+  fields.push(["intensity", 12, kFloat32], ["t", 16, kUint32]);
+  const step = 20;
   const data = new Uint8Array(n * step);
   const dv = new DataView(data.buffer);
   for (let k = 0; k < n; ++k) {
@@ -75,7 +75,6 @@ function pointCloud2(sec, nanosec, points, withXyz) {
     dv.setFloat32(k * step + 8, points[4 * k + 2], true);
     dv.setFloat32(k * step + 12, points[4 * k + 3], true);
     dv.setUint32(k * step + 16, 0, true);
-    dv.setUint16(k * step + 20, 0, true);
   }
   const w = new CdrWriter(data.length + 512);
   w.header(sec, nanosec, "os_sensor");
@@ -130,7 +129,7 @@ async function main() {
     position: () => position,
   };
   const compressChunk = args.compression === "none" ? undefined
-    : args.compression === "lz4" ? (data) => ({ compression: "lz4", compressedData: lz4.compress(data) })
+    : args.compression === "lz4" ? (data) => ({ compression: "lz4", compressedData: compressFrameSync(Buffer.from(data.buffer, data.byteOffset, data.byteLength)) })
     : (data) => ({ compression: "zstd", compressedData: zstd.compress(data, 3) });
   const writer = new McapWriter({ writable, useChunks: true, chunkSize: args.chunkSize, compressChunk });
   await writer.start({ profile: "ros2", library: "sgraphs test writer (@mcap/core)" });
