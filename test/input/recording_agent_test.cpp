@@ -84,6 +84,8 @@ class Recordings : public ::testing::Test {
                   dir_ + "/write_no_xyz.log"), 0);
     ASSERT_EQ(run("node " + kWriterDir + "/write_recording.mjs" + few + " --chunk-size 100000 --out " + dir_ +
                   "/small.mcap", dir_ + "/write_small.log"), 0);
+    ASSERT_EQ(run("node " + kWriterDir + "/write_recording.mjs" + few + " --compression none --out " + dir_ +
+                  "/plain.mcap", dir_ + "/write_plain.log"), 0);
     ASSERT_EQ(run("python3 " + kSource + "/test/input/write_db3.py" + few + " --backwards --out " + dir_ +
                   "/backwards", dir_ + "/write_backwards.log"), 0);
     fs::remove_all(dir_ + "/world/a/scans");
@@ -170,6 +172,13 @@ TEST_F(Recordings, UnknownCompressionEndsWithExit3) {
   ASSERT_GT(n, 0u);
   std::ofstream(dir_ + "/lz9.mcap", std::ios::binary) << bytes;
   expectExit3(bag(dir_ + "/lz9.mcap", "lz9"), {"lz9.mcap", "unknown chunk compression 'lz9'"});
+}
+
+TEST_F(Recordings, ChunkCrcMismatchEndsWithExit3) {
+  std::string bytes = readText(dir_ + "/plain.mcap");
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);  // in a cloud's points
+  std::ofstream(dir_ + "/flipped.mcap", std::ios::binary) << bytes;
+  expectExit3(bag(dir_ + "/flipped.mcap", "flipped"), {"flipped.mcap", "chunk CRC mismatch"});
 }
 
 TEST_F(Recordings, MissingTopicEndsWithExit3AndListsTheTopics) {

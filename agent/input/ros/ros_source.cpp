@@ -8,6 +8,8 @@ namespace sgraphs::input::ros {
 
 namespace {
 
+constexpr std::size_t kMaxWaitingClouds = 100;
+
 std::int64_t nanoseconds(const Stamp& s) { return std::int64_t{s.sec} * 1'000'000'000 + s.nanosec; }
 
 std::string seconds(std::int64_t ns) { return fmt::format("{}.{:09d} s", ns / 1'000'000'000, ns % 1'000'000'000); }
@@ -108,8 +110,12 @@ std::optional<SensorFrame> RosSource::next() {
       clouds_.pop_front();
       return emit(std::move(cloud), Isometry3::Identity());
     }
-    // Wait until odometry reaches the cloud's stamp (or the stream ends).
-    while (!ended_ && (odometry_.empty() || odometry_.back().stamp_ns < t)) pull();
+    // Wait until odometry reaches the cloud's stamp (or the stream ends). Clouds queued behind
+    // it are bounded: past kMaxWaitingClouds the odometry has stopped, for this cloud at least.
+    while (!ended_ && (odometry_.empty() || odometry_.back().stamp_ns < t) &&
+           clouds_.size() <= kMaxWaitingClouds) {
+      pull();
+    }
     if (odometry_.empty() || t < odometry_.front().stamp_ns) {
       clouds_.pop_front();
       dropped(counts_.before_first_odometry, "before the first odometry message", t);

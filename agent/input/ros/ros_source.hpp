@@ -3,7 +3,8 @@
 //
 // Pairing: the odometry pose T_odom_base is interpolated at the cloud's stamp between the two
 // odometry messages around it (linear in position, slerp in rotation); clouds before the first
-// or after the last odometry message are dropped (counted, logged once). The frame's pose is
+// or after the last odometry message are dropped (counted, logged once); so is a cloud still
+// without odometry after it when 100 more clouds have come (the odometry stopped). The frame's pose is
 // T_odom_sensor = T_odom_base(t) * T_base_lidar. Without odometry (topics.odometry empty: the
 // agent's LiDAR odometry makes the poses) every frame has an identity T_odom_sensor, which a
 // decorator of the source replaces.
