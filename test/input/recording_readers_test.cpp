@@ -110,6 +110,31 @@ TEST_F(Dir, BrokenMcapFilesAreInputErrors) {
   expectError([&] { openRecording(path("nothing.mcap"), kTopics); }, {"nothing.mcap", "no such recording"});
 }
 
+// Every truncation and every single-byte corruption of a small file: an InputError or a
+// readable file, never a crash (the decoders' bounds checks, seen through the reader).
+TEST_F(Dir, McapCorruptionsNeverCrash) {
+  // Thousands of small files: in memory where the system has a tmpfs.
+  const fs::path dir = fs::is_directory("/dev/shm") ? fs::path("/dev/shm") / dir_.filename() : dir_;
+  fs::create_directories(dir);
+  const auto path = [&](const std::string& name) { return (dir / name).string(); };
+  for (const std::string compression : {"", "lz4", "zstd"}) {
+    const test::Bytes good = twoChunks(compression);
+    for (std::size_t k = 0; k < good.size(); ++k) {
+      test::Bytes bad = good;
+      bad[k] ^= 0xA5;
+      test::writeFile(path("bad.mcap"), bad);
+      try {
+        McapReader reader(path("bad.mcap"), kTopics);
+        while (reader.next()) {}
+      } catch (const InputError&) {
+      }
+      test::writeFile(path("cut.mcap"), test::Bytes(good.begin(), good.begin() + k));
+      EXPECT_THROW(McapReader(path("cut.mcap"), kTopics), InputError) << k << " bytes";
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST_F(Dir, McapOdometryTopicNotReadWhenEmpty) {
   test::writeFile(path("r.mcap"), twoChunks("zstd"));
   McapReader reader(path("r.mcap"), {"/points", ""});

@@ -80,43 +80,79 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t size) {
   return c ^ 0xFFFFFFFFu;
 }
 
+// The output grows as the decoder fills it, up to the size the chunk declares: a corrupt size
+// costs no more memory than the data really holds.
+class GrowingOutput {
+ public:
+  explicit GrowingOutput(std::size_t declared, std::size_t compressed)
+      : declared_(declared), data_(std::min(declared, std::max<std::size_t>(compressed * 4, 1 << 20))) {}
+  std::uint8_t* free() { return data_.data() + used_; }
+  std::size_t room() {
+    if (used_ == data_.size() && data_.size() < declared_) data_.resize(std::min(declared_, 2 * data_.size()));
+    return data_.size() - used_;
+  }
+  void produced(std::size_t n) { used_ += n; }
+  std::size_t used() const { return used_; }
+  std::vector<std::uint8_t> take() {
+    data_.resize(used_);
+    return std::move(data_);
+  }
+
+ private:
+  std::size_t declared_;
+  std::vector<std::uint8_t> data_;
+  std::size_t used_ = 0;
+};
+
 std::vector<std::uint8_t> decompressLz4(const std::uint8_t* in, std::size_t size, std::size_t out_size,
                                         const std::string& where) {
-  std::vector<std::uint8_t> out(out_size);
+  GrowingOutput out(out_size, size);
   LZ4F_dctx* ctx = nullptr;
   if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION)))
     throw InputError(where + ": cannot create an lz4 decompression context");
-  std::size_t in_pos = 0, out_pos = 0;
-  std::size_t ret = 1;
-  while (ret != 0 && in_pos < size) {
-    std::size_t in_n = size - in_pos, out_n = out_size - out_pos;
-    ret = LZ4F_decompress(ctx, out.data() + out_pos, &out_n, in + in_pos, &in_n, nullptr);
+  std::size_t in_pos = 0, ret = 1;
+  while (ret != 0) {
+    std::size_t in_n = size - in_pos, out_n = out.room();
+    ret = LZ4F_decompress(ctx, out.free(), &out_n, in + in_pos, &in_n, nullptr);
     if (LZ4F_isError(ret)) {
       LZ4F_freeDecompressionContext(ctx);
       throw InputError(where + ": lz4: " + LZ4F_getErrorName(ret));
     }
     in_pos += in_n;
-    out_pos += out_n;
-    if (in_n == 0 && out_n == 0) break;
+    out.produced(out_n);
+    if (in_n == 0 && out_n == 0) break;  // input used up, or output full
   }
   LZ4F_freeDecompressionContext(ctx);
-  if (ret != 0 || out_pos != out_size) {
-    throw InputError(where + ": lz4 data ends early or has the wrong size (" + std::to_string(out_pos) +
+  if (ret != 0 || out.used() != out_size) {
+    throw InputError(where + ": lz4 data ends early or has the wrong size (" + std::to_string(out.used()) +
                      " of " + std::to_string(out_size) + " bytes)");
   }
-  return out;
+  return out.take();
 }
 
 std::vector<std::uint8_t> decompressZstd(const std::uint8_t* in, std::size_t size, std::size_t out_size,
                                          const std::string& where) {
-  std::vector<std::uint8_t> out(out_size);
-  const std::size_t n = ZSTD_decompress(out.data(), out_size, in, size);
-  if (ZSTD_isError(n)) throw InputError(where + ": zstd: " + ZSTD_getErrorName(n));
-  if (n != out_size) {
-    throw InputError(where + ": zstd data has " + std::to_string(n) + " bytes, the chunk declares " +
-                     std::to_string(out_size));
+  GrowingOutput out(out_size, size);
+  ZSTD_DCtx* ctx = ZSTD_createDCtx();
+  if (!ctx) throw InputError(where + ": cannot create a zstd decompression context");
+  ZSTD_inBuffer input{in, size, 0};
+  std::size_t ret = 1;
+  while (ret != 0) {
+    ZSTD_outBuffer output{out.free(), out.room(), 0};
+    ret = ZSTD_decompressStream(ctx, &output, &input);
+    if (ZSTD_isError(ret)) {
+      ZSTD_freeDCtx(ctx);
+      throw InputError(where + ": zstd: " + ZSTD_getErrorName(ret));
+    }
+    out.produced(output.pos);
+    if (output.pos == 0 && (input.pos == input.size || output.size == 0)) break;
   }
-  return out;
+  ZSTD_freeDCtx(ctx);
+  if (ret != 0 || out.used() != out_size) {
+    throw InputError(where + ": zstd data ends early or has the wrong size (" + std::to_string(out.used()) +
+                     " of " + std::to_string(out_size) + " bytes)");
+  }
+  return out.take();
 }
 
 }  // namespace
