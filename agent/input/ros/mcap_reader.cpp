@@ -211,7 +211,7 @@ McapReader::~McapReader() {
 void McapReader::fail(const std::string& what) const { throw InputError(path_ + ": " + what); }
 
 void McapReader::readAt(std::uint64_t offset, void* into, std::size_t size, const char* what) {
-  if (offset + size > file_size_) fail(std::string("truncated at ") + what);
+  if (size > file_size_ || offset > file_size_ - size) fail(std::string("truncated at ") + what);
   if (std::fseek(file_, static_cast<long>(offset), SEEK_SET) != 0 || std::fread(into, 1, size, file_) != size)
     fail(std::string("cannot read ") + what);
 }
