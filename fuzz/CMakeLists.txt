@@ -35,6 +35,7 @@ sgraphs_fuzzer(fuzz_room_geometry_codec sgraphs_broker)
 sgraphs_fuzzer(fuzz_agent_config sgraphs_fuzz_agent_config)
 sgraphs_fuzzer(fuzz_scenario sgraphs_sim)
 sgraphs_fuzzer(fuzz_dataset sgraphs_sim)
+sgraphs_fuzzer(fuzz_ros_recording sgraphs_ros_input)
 
 get_property(fuzzers GLOBAL PROPERTY SGRAPHS_FUZZERS)
 add_custom_target(sgraphs_fuzzers DEPENDS ${fuzzers})

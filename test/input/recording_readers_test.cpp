@@ -199,5 +199,20 @@ TEST_F(Dir, BrokenDb3FilesAreInputErrors) {
   expectError([&] { openRecording(path("empty"), kTopics); }, {"empty", "exactly one .db3 file, found 0"});
 }
 
+std::size_t openDescriptors() {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator("/proc/self/fd"), fs::directory_iterator()));
+}
+
+TEST_F(Dir, ReadersThatFailToOpenReleaseTheirFiles) {
+  test::writeFile(path("lz5.mcap"), twoChunks("lz5"));
+  writeDb3(path("r.db3"));
+  const std::size_t before = openDescriptors();
+  for (int k = 0; k < 20; ++k) {
+    EXPECT_THROW(McapReader(path("lz5.mcap"), kTopics), InputError);
+    EXPECT_THROW(Db3Reader(path("r.db3"), {"/scan", "/odom"}), InputError);
+  }
+  EXPECT_EQ(openDescriptors(), before);
+}
+
 }  // namespace
 }  // namespace sgraphs::input::ros

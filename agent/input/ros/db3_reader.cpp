@@ -24,12 +24,14 @@ std::string db3File(const std::string& path) {
 
 Db3Reader::Db3Reader(const std::string& path, TopicNames topics) : path_(db3File(path)), topics_(std::move(topics)) {
   if (!fs::is_regular_file(path_)) fail("no such file");
-  if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK)
-    fail(std::string("cannot open as sqlite3: ") + sqlite3_errmsg(db_));
+  sqlite3* db = nullptr;
+  const int opened = sqlite3_open_v2(path_.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+  db_.reset(db);
+  if (opened != SQLITE_OK) fail(std::string("cannot open as sqlite3: ") + sqlite3_errmsg(db));
 
   sqlite3_stmt* list = nullptr;
-  if (sqlite3_prepare_v2(db_, "SELECT name, type FROM topics ORDER BY id", -1, &list, nullptr) != SQLITE_OK)
-    fail(std::string("not a rosbag2 sqlite3 database (topics table: ") + sqlite3_errmsg(db_) + ")");
+  if (sqlite3_prepare_v2(db_.get(), "SELECT name, type FROM topics ORDER BY id", -1, &list, nullptr) != SQLITE_OK)
+    fail(std::string("not a rosbag2 sqlite3 database (topics table: ") + sqlite3_errmsg(db_.get()) + ")");
   std::string present;
   while (sqlite3_step(list) == SQLITE_ROW) {
     const auto* name = reinterpret_cast<const char*>(sqlite3_column_text(list, 0));
@@ -43,30 +45,30 @@ Db3Reader::Db3Reader(const std::string& path, TopicNames topics) : path_(db3File
   if (!topics_.odometry.empty()) odometry_id_ = topicId(topics_.odometry, kOdometryRos2, present);
 
   sqlite3_stmt* span = nullptr;
-  if (sqlite3_prepare_v2(db_, "SELECT MIN(timestamp), MAX(timestamp) FROM messages", -1, &span, nullptr) != SQLITE_OK)
-    fail(std::string("not a rosbag2 sqlite3 database (messages table: ") + sqlite3_errmsg(db_) + ")");
+  if (sqlite3_prepare_v2(db_.get(), "SELECT MIN(timestamp), MAX(timestamp) FROM messages", -1, &span, nullptr) != SQLITE_OK)
+    fail(std::string("not a rosbag2 sqlite3 database (messages table: ") + sqlite3_errmsg(db_.get()) + ")");
   if (sqlite3_step(span) == SQLITE_ROW && sqlite3_column_type(span, 0) != SQLITE_NULL)
     duration_s_ = static_cast<double>(sqlite3_column_int64(span, 1) - sqlite3_column_int64(span, 0)) * 1e-9;
   sqlite3_finalize(span);
 
   const char* sql = "SELECT topic_id, data FROM messages WHERE topic_id = ?1 OR topic_id = ?2 ORDER BY timestamp, id";
-  if (sqlite3_prepare_v2(db_, sql, -1, &messages_, nullptr) != SQLITE_OK)
-    fail(std::string("cannot read the messages table: ") + sqlite3_errmsg(db_));
-  sqlite3_bind_int64(messages_, 1, cloud_id_);
-  sqlite3_bind_int64(messages_, 2, odometry_id_);
+  sqlite3_stmt* messages = nullptr;
+  const int prepared = sqlite3_prepare_v2(db_.get(), sql, -1, &messages, nullptr);
+  messages_.reset(messages);
+  if (prepared != SQLITE_OK) fail(std::string("cannot read the messages table: ") + sqlite3_errmsg(db_.get()));
+  sqlite3_bind_int64(messages_.get(), 1, cloud_id_);
+  sqlite3_bind_int64(messages_.get(), 2, odometry_id_);
 }
 
-Db3Reader::~Db3Reader() {
-  sqlite3_finalize(messages_);
-  sqlite3_close(db_);
-}
+void Db3Reader::Close::operator()(sqlite3* db) const { sqlite3_close(db); }
+void Db3Reader::Close::operator()(sqlite3_stmt* statement) const { sqlite3_finalize(statement); }
 
 void Db3Reader::fail(const std::string& what) const { throw InputError(path_ + ": " + what); }
 
 std::int64_t Db3Reader::topicId(const std::string& topic, const char* type, const std::string& present) {
   sqlite3_stmt* q = nullptr;
-  if (sqlite3_prepare_v2(db_, "SELECT id, type, serialization_format FROM topics WHERE name = ?1", -1, &q, nullptr) != SQLITE_OK)
-    fail(std::string("cannot read the topics table: ") + sqlite3_errmsg(db_));
+  if (sqlite3_prepare_v2(db_.get(), "SELECT id, type, serialization_format FROM topics WHERE name = ?1", -1, &q, nullptr) != SQLITE_OK)
+    fail(std::string("cannot read the topics table: ") + sqlite3_errmsg(db_.get()));
   sqlite3_bind_text(q, 1, topic.c_str(), -1, SQLITE_TRANSIENT);
   if (sqlite3_step(q) != SQLITE_ROW) {
     sqlite3_finalize(q);
@@ -83,12 +85,12 @@ std::int64_t Db3Reader::topicId(const std::string& topic, const char* type, cons
 }
 
 std::optional<RosMessage> Db3Reader::next() {
-  const int rc = sqlite3_step(messages_);
+  const int rc = sqlite3_step(messages_.get());
   if (rc == SQLITE_DONE) return std::nullopt;
-  if (rc != SQLITE_ROW) fail(std::string("reading messages: ") + sqlite3_errmsg(db_));
-  const std::int64_t topic_id = sqlite3_column_int64(messages_, 0);
-  const auto* data = static_cast<const std::uint8_t*>(sqlite3_column_blob(messages_, 1));
-  const auto size = static_cast<std::size_t>(sqlite3_column_bytes(messages_, 1));
+  if (rc != SQLITE_ROW) fail(std::string("reading messages: ") + sqlite3_errmsg(db_.get()));
+  const std::int64_t topic_id = sqlite3_column_int64(messages_.get(), 0);
+  const auto* data = static_cast<const std::uint8_t*>(sqlite3_column_blob(messages_.get(), 1));
+  const auto size = static_cast<std::size_t>(sqlite3_column_bytes(messages_.get(), 1));
   if (topic_id == cloud_id_) return decodePointCloud2Cdr(data, size, path_ + " topic " + topics_.cloud);
   return decodeOdometryCdr(data, size, path_ + " topic " + topics_.odometry);
 }

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "agent/input/ros/message_stream.hpp"
@@ -22,9 +23,6 @@ namespace sgraphs::input::ros {
 class Db3Reader final : public MessageStream {
  public:
   Db3Reader(const std::string& path, TopicNames topics);
-  ~Db3Reader() override;
-  Db3Reader(const Db3Reader&) = delete;
-  Db3Reader& operator=(const Db3Reader&) = delete;
 
   std::optional<RosMessage> next() override;
   const std::string& name() const override { return path_; }
@@ -36,8 +34,13 @@ class Db3Reader final : public MessageStream {
 
   std::string path_;
   TopicNames topics_;
-  sqlite3* db_ = nullptr;
-  sqlite3_stmt* messages_ = nullptr;
+  struct Close {
+    void operator()(sqlite3* db) const;
+    void operator()(sqlite3_stmt* statement) const;
+  };
+  // Members, so that both are released however the constructor ends (statement first).
+  std::unique_ptr<sqlite3, Close> db_;
+  std::unique_ptr<sqlite3_stmt, Close> messages_;
   std::int64_t cloud_id_ = -1, odometry_id_ = -1;
   double duration_s_ = 0.0;
 };

@@ -158,10 +158,10 @@ std::vector<std::uint8_t> decompressZstd(const std::uint8_t* in, std::size_t siz
 }  // namespace
 
 McapReader::McapReader(const std::string& path, TopicNames topics) : path_(path), topics_(std::move(topics)) {
-  file_ = std::fopen(path.c_str(), "rb");
+  file_.reset(std::fopen(path.c_str(), "rb"));
   if (!file_) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  std::fseek(file_, 0, SEEK_END);
-  file_size_ = static_cast<std::uint64_t>(std::ftell(file_));
+  std::fseek(file_.get(), 0, SEEK_END);
+  file_size_ = static_cast<std::uint64_t>(std::ftell(file_.get()));
   if (file_size_ < 2 * sizeof(kMagic) + kFooterRecord) fail("too short for an MCAP file (" + std::to_string(file_size_) + " bytes)");
 
   std::uint8_t magic[8];
@@ -204,15 +204,11 @@ McapReader::McapReader(const std::string& path, TopicNames topics) : path_(path)
   ended_ = false;
 }
 
-McapReader::~McapReader() {
-  if (file_) std::fclose(file_);
-}
-
 void McapReader::fail(const std::string& what) const { throw InputError(path_ + ": " + what); }
 
 void McapReader::readAt(std::uint64_t offset, void* into, std::size_t size, const char* what) {
   if (size > file_size_ || offset > file_size_ - size) fail(std::string("truncated at ") + what);
-  if (std::fseek(file_, static_cast<long>(offset), SEEK_SET) != 0 || std::fread(into, 1, size, file_) != size)
+  if (std::fseek(file_.get(), static_cast<long>(offset), SEEK_SET) != 0 || std::fread(into, 1, size, file_.get()) != size)
     fail(std::string("cannot read ") + what);
 }
 

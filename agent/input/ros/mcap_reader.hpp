@@ -28,7 +28,6 @@ namespace sgraphs::input::ros {
 class McapReader final : public MessageStream {
  public:
   McapReader(const std::string& path, TopicNames topics);
-  ~McapReader() override;
 
   std::optional<RosMessage> next() override;
   const std::string& name() const override { return path_; }
@@ -61,7 +60,10 @@ class McapReader final : public MessageStream {
 
   std::string path_;
   TopicNames topics_;
-  std::FILE* file_ = nullptr;
+  struct Closer {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, Closer> file_;  // closed however the constructor ends
   std::uint64_t file_size_ = 0;
   std::uint64_t data_start_ = 0;  // after the magic and the Header record
   std::uint64_t offset_ = 0;      // next top-level record
