@@ -5,6 +5,9 @@ sgraphs_add_test(ros_input_tests
                  SOURCES point_cloud2_test.cpp cdr_test.cpp recording_readers_test.cpp ros_source_test.cpp
                  LIBS sgraphs_ros_input PkgConfig::LZ4 PkgConfig::ZSTD SQLite::SQLite3 LABELS unit)
 target_include_directories(ros_input_tests PRIVATE ${PROJECT_SOURCE_DIR})
+sgraphs_add_test(source_factory_tests SOURCES source_factory_test.cpp
+                 LIBS sgraphs_agent_inputs sgraphs_ros_input PkgConfig::LZ4 PkgConfig::ZSTD SQLite::SQLite3 LABELS unit)
+target_include_directories(source_factory_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Recordings from @mcap/core (npm, test/input/mcap_writer) and Python's sqlite3 through
 # sgraphs-agent against the simulated run (about 2 min of wall time; skipped without node_modules).
