@@ -62,3 +62,9 @@ if(sgraphs_ros1_found)
   sgraphs_warnings(sgraphs_ros1_input)
 endif()
 # ---- end ROS 1 bags ---------------------------------------------------------------------------
+
+# openRecording takes .bag files where the ROS 1 reader is built.
+if(TARGET sgraphs_ros1_input)
+  target_link_libraries(sgraphs_ros_input PRIVATE sgraphs_ros1_input)
+  target_compile_definitions(sgraphs_ros_input PRIVATE SGRAPHS_HAVE_ROS1_BAG=1)
+endif()

@@ -1,5 +1,5 @@
 // A ROS recording opened by its path: .mcap (McapReader), .db3 or a rosbag2 directory holding
-// one (Db3Reader). ROS 1 .bag files are read by a reader of their own (ros1_bag.hpp).
+// one (Db3Reader), .bag (openRos1Bag, ros1_bag.hpp, in builds with librosbag-storage-dev).
 #pragma once
 
 #include <memory>
