@@ -2,6 +2,7 @@
 // compressions, and each broken recording an InputError naming the file (and the topic).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "agent/input/ros/db3_reader.hpp"
@@ -20,8 +21,9 @@ const TopicNames kTopics{"/points", "/odom"};
 class Dir : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sgraphs-rec-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');  // parameterised tests: "Name/0"
+    dir_ = fs::temp_directory_path() / ("sgraphs-rec-" + std::to_string(::getpid()) + "-" + name);
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
