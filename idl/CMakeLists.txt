@@ -23,3 +23,25 @@ add_library(sgraphs_idl STATIC ${SGRAPHS_IDL_SOURCES})
 target_include_directories(sgraphs_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sgraphs_idl PUBLIC fastcdr fastrtps)
 set_target_properties(sgraphs_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ROS 2 messages on DDS (idl/ros2/, rosidl_generator_dds_idl naming), for the live ROS 2 input.
+# -cs: IDL identifiers are case-insensitive by default, and ROS members collide with their types
+# that way (geometry_msgs PoseWithCovariance_::pose_ and Pose_).
+set(ROS2_IDL ${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_messages.idl)
+set(ROS2_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated/idl/ros2)
+set(ROS2_IDL_SOURCES
+  ${ROS2_IDL_OUT}/ros2_messages.cxx ${ROS2_IDL_OUT}/ros2_messages.h
+  ${ROS2_IDL_OUT}/ros2_messagesPubSubTypes.cxx ${ROS2_IDL_OUT}/ros2_messagesPubSubTypes.h)
+
+add_custom_command(
+  OUTPUT ${ROS2_IDL_SOURCES}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ROS2_IDL_OUT}
+  COMMAND ${FASTDDSGEN} -cs -replace -d ${ROS2_IDL_OUT} ${ROS2_IDL}
+  DEPENDS ${ROS2_IDL}
+  COMMENT "fastddsgen: generating ROS 2 DDS types from ros2_messages.idl"
+  VERBATIM)
+
+add_library(sgraphs_ros2_idl STATIC ${ROS2_IDL_SOURCES})
+target_include_directories(sgraphs_ros2_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(sgraphs_ros2_idl PUBLIC fastcdr fastrtps)
+set_target_properties(sgraphs_ros2_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)

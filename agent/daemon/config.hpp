@@ -48,6 +48,9 @@ struct InputSection {
   double rate = 1.0;              // replay speed; 0 = as fast as possible
   double start_unix_s = 0.0;      // wall-clock instant of robot time 0 (shared by agents that
                                   // start together); 0 = when this agent starts
+  int ros2_domain_id = -1;        // ros2: the ROS 2 graph's domain (ROS_DOMAIN_ID); -1 = dds.domain_id
+  double ros2_wait_s = 0.0;       // ros2: wait this long for the first message (s); 0 = forever
+  double ros2_idle_s = 10.0;      // ros2: the input ends after this long without a message (s)
 };
 
 // When our own vertices and descriptors are published again (paper §III-D: only on change).

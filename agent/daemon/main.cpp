@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   try {
     std::unique_ptr<sgraphs::input::SensorSource> source;
     try {
-      source = sgraphs::input::makeSensorSource(config.input);
+      source = sgraphs::input::makeSensorSource(config.input, config.dds, &g_stop);
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string("input: ") + e.what());
     }

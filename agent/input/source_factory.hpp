@@ -3,6 +3,7 @@
 // takes the source it is given and never sees the simulator.
 #pragma once
 
+#include <atomic>
 #include <memory>
 
 #include "agent/daemon/config.hpp"
@@ -10,8 +11,11 @@
 
 namespace sgraphs::input {
 
-// input.type sim | dataset: the source; none: nullptr. Throws std::runtime_error naming the
-// scenario, dataset or robot when the source cannot start.
-std::unique_ptr<SensorSource> makeSensorSource(const agent::InputSection& input);
+// input.type sim | dataset | ros2: the source; none: nullptr. Throws std::runtime_error naming
+// the scenario, dataset, robot or topic when the source cannot start. ros2: its own DDS
+// participant with `dds` (input.ros2_domain_id, when set, replaces the domain); a wait for
+// messages ends soon after `stop` is set.
+std::unique_ptr<SensorSource> makeSensorSource(const agent::InputSection& input, const dds::DdsConfig& dds,
+                                               const std::atomic<bool>* stop = nullptr);
 
 }  // namespace sgraphs::input
