@@ -30,6 +30,9 @@ input:
     yaw_deg: 0.0                  # (deg)
   rate: 1.0                       # replay speed (1 = real time); 0 = as fast as possible
   start_unix_s: 0.0               # wall-clock instant of robot time 0, shared by agents started together; 0 = now
+  ros2_domain_id: -1              # ros2: the ROS 2 graph's DDS domain (ROS_DOMAIN_ID); -1 = dds.domain_id
+  ros2_wait_s: 0.0                # ros2: wait this long for the first message (s); 0 = until stopped
+  ros2_idle_s: 10.0               # ros2: after the first message, the input ends when none arrived for this long (s)
 
 dds:
   domain_id: 0                    # ports 7400 + 250 * domain

@@ -167,6 +167,12 @@ TEST(Config, BadValuesAreNamed) {
             "log.level: must be trace, debug, info, warn, error or off");
 }
 
+TEST(Config, Ros2InputKeysAreChecked) {
+  EXPECT_EQ(mustFail({}, {"input.ros2_domain_id=233"}), "input.ros2_domain_id: must be in [-1, 232]");
+  EXPECT_EQ(mustFail({}, {"input.ros2_wait_s=-1"}), "input.ros2_wait_s: must be >= 0");
+  EXPECT_EQ(mustFail({}, {"input.ros2_idle_s=0"}), "input.ros2_idle_s: must be > 0");
+}
+
 TEST(Config, MalformedInputIsAnError) {
   EXPECT_NE(mustFail({"dds: [unclosed"}).find("YAML error at line 1"), std::string::npos);
   EXPECT_EQ(mustFail({}, {"dds.domain_id"}), "--set dds.domain_id: expected key=value");

@@ -236,7 +236,7 @@ class Ros2LiveStream::Impl {
         }
         const std::uint64_t dropped = ++(is_cloud ? counters_.clouds_dropped : counters_.odometry_dropped);
         if (dropped == 1 || dropped % 100 == 0) {
-          spdlog::warn("ROS 2 input: the agent falls behind {}: {} messages dropped so far",
+          spdlog::warn("ROS 2 input: the agent falls behind on {}: {} dropped so far (queue full, oldest first)",
                        is_cloud ? cloud_topic_ : odometry_topic_, dropped);
         }
       }

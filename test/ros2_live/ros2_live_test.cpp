@@ -2,7 +2,7 @@
 // Cyclone DDS program (cyclone_ros2_publisher) plays robot a of construction_site, exported at
 // 1 Hz scans, on loopback, with each of the QoS a ROS 2 publisher may use. What arrives must be
 // the dataset: every stamp, every odometry pose, the first cloud's points at float32.
-// Domains 195-198.
+// Domains 195-198; the tests of the stop flag and the first wait read topics nobody publishes.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -18,7 +18,7 @@
 #include "sim/export.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
-#include "test/input/ros2_live/publisher_process.hpp"
+#include "test/ros2_live/publisher_process.hpp"
 #include "test/support/test_domain.hpp"
 
 namespace sgraphs::input::ros {
@@ -176,11 +176,39 @@ INSTANTIATE_TEST_SUITE_P(PublisherQos, Ros2Live,
                                            std::make_pair(std::string("best_effort"), 197)),
                          [](const auto& info) { return info.param.first; });
 
+// An agent that does not keep up: the queue holds max_clouds clouds, the oldest go first.
+TEST_F(Ros2Live, AFullQueueDropsTheOldestCloudsAndCountsThem) {
+  Ros2LiveOptions options;
+  options.wait_s = 20.0;
+  options.idle_s = 1.0;
+  options.max_clouds = 2;
+  auto stream = openRos2Live(loopback(198), {"/points", "/odom"}, options);
+  test::PublisherProcess publisher(test::testDomain(198), robotDir(), kRate, "reliable", kClouds, 0.0,
+                                   fs::temp_directory_path() / ("sgraphs-ros2-pub-" + std::to_string(getpid())));
+  ASSERT_EQ(publisher.wait(20s), 0) << publisher.output();
+  std::vector<double> cloud_stamps;
+  std::size_t odometry = 0;
+  while (auto message = stream->next()) {
+    if (auto* cloud = std::get_if<PointCloud2>(&*message)) cloud_stamps.push_back(cloud->header.stamp.seconds());
+    else ++odometry;
+  }
+  const auto counters = stream->counters();
+  EXPECT_EQ(counters.clouds, static_cast<std::uint64_t>(kClouds));
+  EXPECT_EQ(counters.clouds_dropped, static_cast<std::uint64_t>(kClouds - 2));
+  EXPECT_EQ(counters.odometry_dropped, 0u);
+  EXPECT_EQ(odometry, static_cast<std::size_t>(10 * (kClouds - 1) + 1));
+  // The last two: frames 30 and 40.
+  ASSERT_EQ(cloud_stamps.size(), 2u);
+  EXPECT_NEAR(cloud_stamps[0], 3.0, 1e-9);
+  EXPECT_NEAR(cloud_stamps[1], 4.0, 1e-9);
+}
+
 TEST(Ros2LiveStop, AWaitingNextReturnsOnceTheStopFlagIsSet) {
   std::atomic<bool> stop{false};
   Ros2LiveOptions options;
   options.stop = &stop;
-  auto stream = openRos2Live(loopback(198), {"/points", "/odom"}, options);
+  // Topics nobody publishes: other tests may publish on the same domain meanwhile.
+  auto stream = openRos2Live(loopback(198), {"/stop_test/points", "/stop_test/odom"}, options);
   auto waiting = std::async(std::launch::async, [&] { return stream->next(); });
   EXPECT_EQ(waiting.wait_for(500ms), std::future_status::timeout) << "next() returned without a message";
   stop = true;
@@ -191,12 +219,12 @@ TEST(Ros2LiveStop, AWaitingNextReturnsOnceTheStopFlagIsSet) {
 TEST(Ros2LiveStop, NoMessageWithinTheWaitIsAnErrorNamingTheTopics) {
   Ros2LiveOptions options;
   options.wait_s = 0.3;
-  auto stream = openRos2Live(loopback(198), {"/robot/points", ""}, options);
+  auto stream = openRos2Live(loopback(198), {"/wait_test/points", ""}, options);
   try {
     stream->next();
     FAIL() << "no error without a publisher";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("rt/robot/points"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rt/wait_test/points"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("input.ros2_wait_s"), std::string::npos) << e.what();
   }
 }
