@@ -6,6 +6,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -187,18 +188,20 @@ class Ros2LiveStream::Impl {
     const auto check = std::chrono::duration<double>(kStopCheckS);
     std::unique_lock<std::mutex> lock(mutex_);
     while (queue_.empty()) {
-      if (options_.stop != nullptr && options_.stop->load()) return std::nullopt;
+      if (ended_) return std::nullopt;
+      if (options_.stop != nullptr && options_.stop->load()) {
+        logSummary("stopped");
+        return std::nullopt;
+      }
       const auto now = Clock::now();
       if (last_arrival_) {
         if (std::chrono::duration<double>(now - *last_arrival_).count() >= options_.idle_s) {
-          spdlog::info("ROS 2 input: no message for {:.1f} s (input.ros2_idle_s): the input has ended",
-                       options_.idle_s);
+          logSummary("no message for input.ros2_idle_s");
           return std::nullopt;
         }
       } else if (options_.wait_s > 0.0 && std::chrono::duration<double>(now - started).count() >= options_.wait_s) {
-        throw InputError("ROS 2 input: no message on " + topicsText() + " on domain " +
-                         std::to_string(participant_.config().domain_id) + " within " +
-                         std::to_string(options_.wait_s) + " s (input.ros2_wait_s)");
+        throw InputError(fmt::format("ROS 2 input: no message on {} on domain {} within {:g} s (input.ros2_wait_s)",
+                                     topicsText(), participant_.config().domain_id, options_.wait_s));
       }
       arrived_.wait_for(lock, check);
     }
@@ -221,6 +224,15 @@ class Ros2LiveStream::Impl {
   }
 
  private:
+  // Under mutex_: the input has ended.
+  void logSummary(const char* why) {
+    ended_ = true;
+    spdlog::info("ROS 2 input ended, {}: {} clouds and {} odometry messages received, {} and {} dropped "
+                 "(queue full), {} lost on the wire",
+                 why, counters_.clouds, counters_.odometry, counters_.clouds_dropped, counters_.odometry_dropped,
+                 cloud_->lost() + (odometry_ ? odometry_->lost() : 0));
+  }
+
   // Listener threads: enqueue, dropping the oldest message of the same topic when full.
   void push(RosMessage&& message) {
     const bool is_cloud = std::holds_alternative<PointCloud2>(message);
@@ -256,6 +268,7 @@ class Ros2LiveStream::Impl {
   std::size_t queued_odometry_ = 0;
   Ros2LiveCounters counters_;
   std::optional<Clock::time_point> last_arrival_;
+  bool ended_ = false;  // stopped or idle: every later next() returns nullopt
   std::string cloud_topic_;
   std::string odometry_topic_;
   // Destroyed in reverse: readers, then the subscriber (~Impl), then the participant.
