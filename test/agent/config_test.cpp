@@ -138,7 +138,7 @@ TEST(Config, WrongTypeIsNamed) {
 
 TEST(Config, BadValuesAreNamed) {
   EXPECT_EQ(mustFail({}, {"dds.domain_id=300"}), "dds.domain_id: must be in [0, 232]");
-  EXPECT_EQ(mustFail({}, {"input.type=rosbag"}), "input.type: must be none, sim or dataset");
+  EXPECT_EQ(mustFail({}, {"input.type=rosbag"}), "input.type: must be none, sim, dataset, bag or ros2");
   EXPECT_EQ(mustFail({}, {"input.type=dataset"}), "input.path: required when input.type is dataset");
   EXPECT_EQ(mustFail({}, {"input.type=sim"}), "input.robot: required when input.type is sim");
   EXPECT_EQ(mustFail({}, {"input.rate=-1"}), "input.rate: must be >= 0");
