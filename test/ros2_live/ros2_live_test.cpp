@@ -96,7 +96,7 @@ TEST_P(Ros2Live, ReceivesTheDatasetFromACycloneDdsPublisher) {
   auto stream = openRos2Live(loopback(domain), {"/points", "/odom"}, options);
   EXPECT_NE(stream->name().find("rt/points"), std::string::npos) << stream->name();
   test::PublisherProcess publisher(test::testDomain(domain), robotDir(), kRate, qos, kClouds, kStampBaseS,
-                                   fs::temp_directory_path() / ("sgraphs-ros2-pub-" + std::to_string(getpid())));
+                                   robotDir().parent_path() / "publisher.json");
 
   std::vector<PointCloud2> clouds;
   std::vector<Odometry> odometry;
@@ -184,7 +184,7 @@ TEST_F(Ros2Live, AFullQueueDropsTheOldestCloudsAndCountsThem) {
   options.max_clouds = 2;
   auto stream = openRos2Live(loopback(198), {"/points", "/odom"}, options);
   test::PublisherProcess publisher(test::testDomain(198), robotDir(), kRate, "reliable", kClouds, 0.0,
-                                   fs::temp_directory_path() / ("sgraphs-ros2-pub-" + std::to_string(getpid())));
+                                   robotDir().parent_path() / "publisher.json");
   ASSERT_EQ(publisher.wait(20s), 0) << publisher.output();
   std::vector<double> cloud_stamps;
   std::size_t odometry = 0;
