@@ -72,6 +72,18 @@ fdds::DataReaderQos ros2ReaderQos(int depth) {
   return qos;
 }
 
+const char* policyName(fdds::QosPolicyId_t id) {
+  switch (id) {
+    case fdds::RELIABILITY_QOS_POLICY_ID: return "reliability";
+    case fdds::DURABILITY_QOS_POLICY_ID: return "durability";
+    case fdds::DEADLINE_QOS_POLICY_ID: return "deadline";
+    case fdds::LIVELINESS_QOS_POLICY_ID: return "liveliness";
+    case fdds::OWNERSHIP_QOS_POLICY_ID: return "ownership";
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID: return "data representation";
+    default: return "another policy";
+  }
+}
+
 // A reader of one ROS 2 topic. The listener takes every sample and hands it, converted, to
 // `on_message` (which only enqueues).
 template <class Sample, class PubSubType>
@@ -116,8 +128,8 @@ class TopicReader : public fdds::DataReaderListener {
   }
 
   void on_requested_incompatible_qos(fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& status) override {
-    spdlog::warn("ROS 2 input: a publisher of {} has QoS incompatible with ours (policy id {})", topic_name_,
-                 status.last_policy_id);
+    spdlog::warn("ROS 2 input: a publisher of {} does not match: its {} QoS is incompatible with ours", topic_name_,
+                 policyName(status.last_policy_id));
   }
 
   std::uint64_t publishers() const { return publishers_.load(); }
