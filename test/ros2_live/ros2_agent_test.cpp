@@ -121,6 +121,17 @@ TEST(Ros2Agent, LiveTopicsOfAnotherVendorGiveTheMapOfTheSimulatedRobot) {
     ASSERT_EQ(publisher.wait(300s), 0) << publisher.output();
     std::cout << "published " << publisher.output();
     ASSERT_EQ(agent.wait(120s), 0) << "the ros2 agent did not end";
+    // Everything published was taken: the input's summary line in the agent's log.
+    const Json published = Json::parse(publisher.output());
+    const std::string expected = std::to_string(published["clouds"].get<int>()) + " clouds and " +
+                                 std::to_string(published["odometry"].get<int>()) +
+                                 " odometry messages received, 0 and 0 dropped";
+    std::ifstream log(dir / "ros2" / "a" / "agent.log");
+    std::string line, summary;
+    while (std::getline(log, line)) {
+      if (line.find("ROS 2 input ended") != std::string::npos) summary = line;
+    }
+    EXPECT_NE(summary.find(expected), std::string::npos) << "expected '" << expected << "' in: " << summary;
   }
 
   const Json sim_map = readJson(dir / "sim" / "a" / "map.json");
