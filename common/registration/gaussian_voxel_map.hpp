@@ -52,14 +52,7 @@ class GaussianVoxelMap {
 
  private:
   std::size_t slotOf(VoxelKey key) const {
-    // A multiplicative hash alone is linear in (x, y, z) and clusters lattice keys (long
-    // probe runs); the xor-shift-multiply finaliser of MurmurHash3 mixes all bits first.
-    key ^= key >> 33;
-    key *= 0xFF51AFD7ED558CCDULL;
-    key ^= key >> 33;
-    key *= 0xC4CEB9FE1A85EC53ULL;
-    key ^= key >> 33;
-    return static_cast<std::size_t>(key) & slot_mask_;
+    return static_cast<std::size_t>(hashVoxelKey(key)) & slot_mask_;
   }
   std::int32_t findOrAdd(VoxelKey key);
   void rehash(std::size_t capacity);

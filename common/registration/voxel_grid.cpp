@@ -59,4 +59,38 @@ PointCloud voxelDownsample(const PointCloud& points, double voxel_m) {
   return downsampled;
 }
 
+PointCloud voxelDownsampleHashed(const PointCloud& points, double voxel_m) {
+  if (!(voxel_m > 0.0)) return points;
+  const double inv_resolution = 1.0 / voxel_m;
+  // Open addressing with linear probing, load factor <= 1/2.
+  std::size_t capacity = 64;
+  while (capacity < 2 * points.size()) capacity *= 2;
+  const std::size_t mask = capacity - 1;
+  std::vector<VoxelKey> slot_key(capacity);
+  std::vector<std::int32_t> slot_voxel(capacity, -1);
+  std::vector<Vector3> sums;
+  std::vector<std::uint32_t> counts;
+  for (const Vector3& p : points) {
+    if (!p.allFinite()) continue;
+    const auto key = voxelKeyOf(p, inv_resolution);
+    if (!key) continue;
+    std::size_t slot = static_cast<std::size_t>(hashVoxelKey(*key)) & mask;
+    while (slot_voxel[slot] >= 0 && slot_key[slot] != *key) slot = (slot + 1) & mask;
+    if (slot_voxel[slot] < 0) {
+      slot_key[slot] = *key;
+      slot_voxel[slot] = static_cast<std::int32_t>(sums.size());
+      sums.push_back(Vector3::Zero());
+      counts.push_back(0);
+    }
+    const auto index = static_cast<std::size_t>(slot_voxel[slot]);
+    sums[index] += p;
+    ++counts[index];
+  }
+  PointCloud downsampled(sums.size());
+  for (std::size_t i = 0; i < sums.size(); ++i) {
+    downsampled[i] = sums[i] / static_cast<double>(counts[i]);
+  }
+  return downsampled;
+}
+
 }  // namespace sgraphs

@@ -28,8 +28,25 @@ inline std::optional<VoxelKey> voxelKeyOf(const Vector3& p, double inv_resolutio
   return packVoxelKey(c.x(), c.y(), c.z());
 }
 
+// Hash of a key for open-addressing tables. A multiplicative hash alone is linear in (x, y, z)
+// and clusters lattice keys (long probe runs); the xor-shift-multiply finaliser of MurmurHash3
+// mixes all bits first.
+inline std::uint64_t hashVoxelKey(VoxelKey key) {
+  key ^= key >> 33;
+  key *= 0xFF51AFD7ED558CCDULL;
+  key ^= key >> 33;
+  key *= 0xC4CEB9FE1A85EC53ULL;
+  key ^= key >> 33;
+  return key;
+}
+
 // One point per occupied voxel: the centroid of the points in it. Output is ordered by voxel
 // key (deterministic). voxel_m <= 0 returns the input unchanged; non-finite points are dropped.
 PointCloud voxelDownsample(const PointCloud& points, double voxel_m);
+
+// The same centroids, ordered by each voxel's first point in the input instead of by key
+// (deterministic too): a hash table instead of a sort, linear in the number of points, for
+// per-scan work where the order does not matter (LiDAR odometry).
+PointCloud voxelDownsampleHashed(const PointCloud& points, double voxel_m);
 
 }  // namespace sgraphs

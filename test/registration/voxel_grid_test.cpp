@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -76,6 +77,33 @@ TEST(VoxelGrid, DownsampleDropsInvalidPointsAndHandlesDegenerateSizes) {
   EXPECT_EQ(voxelDownsample(points, 0.1).size(), 1u);  // NaN and out-of-range skipped
   EXPECT_EQ(voxelDownsample(points, 0.0).size(), 3u);  // no downsampling asked for
   EXPECT_TRUE(voxelDownsample(PointCloud{}, 0.1).empty());
+}
+
+TEST(VoxelGrid, HashedDownsampleGivesTheSameCentroidsInFirstSeenOrder) {
+  // A deterministic scatter over [-5, 5)^3 with many points per voxel and some invalid ones.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  PointCloud points;
+  for (int i = 0; i < 20000; ++i) {
+    points.emplace_back(std::fmod(i * 0.7371, 10.0) - 5.0, std::fmod(i * 0.3113, 10.0) - 5.0,
+                        std::fmod(i * 0.1731, 10.0) - 5.0);
+    if (i % 1000 == 0) points.emplace_back(nan, 0.0, 0.0);
+  }
+  points.emplace_back(1e12, 0.0, 0.0);
+  const PointCloud sorted = voxelDownsample(points, 0.5);
+  const PointCloud hashed = voxelDownsampleHashed(points, 0.5);
+  ASSERT_EQ(hashed.size(), sorted.size());
+  auto less = [](const Vector3& a, const Vector3& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  };
+  PointCloud a = sorted, b = hashed;
+  std::sort(a.begin(), a.end(), less);
+  std::sort(b.begin(), b.end(), less);
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_LT((a[i] - b[i]).norm(), 1e-9) << i;
+  // First-seen order: the first output is the centroid of the first point's voxel.
+  const auto first_key = voxelKeyOf(points[0], 2.0);
+  EXPECT_EQ(voxelKeyOf(hashed[0], 2.0), first_key);
+  EXPECT_EQ(voxelDownsampleHashed(points, 0.0).size(), points.size());
+  EXPECT_TRUE(voxelDownsampleHashed(PointCloud{}, 0.1).empty());
 }
 
 }  // namespace
