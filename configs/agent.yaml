@@ -21,6 +21,19 @@ input:
   cloud_topic: /points            # bag, ros2: the sensor_msgs/PointCloud2 topic
   odom_topic: /odom               # bag, ros2: the nav_msgs/Odometry topic (input.odometry wheel)
   odometry: wheel                 # wheel: the source's odometry | lidar: scan-to-local-map registration of the scans
+  lidar_odometry:                 # input.odometry lidar: scans registered to a local map (VGICP)
+    min_range_m: 0.5              # odometry lidar: points nearer than this are dropped (m)
+    max_range_m: 50.0             # and farther than this (m)
+    downsampling_resolution_m: 0.25 # voxel of each scan before registration (m)
+    num_neighbors: 10             # k of the per-point covariances
+    voxel_resolution_m: 0.5       # Gaussian voxel of the local map (m)
+    map_keyframes: 20             # the local map holds the last this many keyframes' scans
+    keyframe_distance_m: 1.0      # a scan is a keyframe after this translation (m) ...
+    keyframe_angle_deg: 10.0      # ... or this rotation since the last one (deg)
+    max_iterations: 10            # VGICP iterations per scan
+    gravity_aligned: false        # solve x, y, z, yaw only: keep the first scan's roll and pitch (level robots)
+    min_inlier_ratio: 0.3         # below this fraction of points in a map voxel, keep the prediction
+    num_threads: 1                # threads of the covariances and the cost reduction
   T_base_lidar:                   # the LiDAR's pose on the robot (ROS: the base -> lidar transform)
     x: 0.0                        # bag, ros2: the LiDAR in the odometry's child frame (m) ...
     y: 0.0                        # (m)

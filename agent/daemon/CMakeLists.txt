@@ -5,7 +5,8 @@ find_package(CLI11 REQUIRED)
 # (configs/agent.yaml is its output, checked by test/agent/config_test.cpp).
 add_library(sgraphs_agent_config config.cpp config_keys.cpp config_keys_fleet.cpp config_checks.cpp)
 target_include_directories(sgraphs_agent_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sgraphs_agent_config PUBLIC sgraphs_dds sgraphs_slam sgraphs_broker yaml-cpp)
+target_link_libraries(sgraphs_agent_config PUBLIC sgraphs_dds sgraphs_slam sgraphs_broker
+                      sgraphs_lidar_odometry yaml-cpp)
 sgraphs_warnings(sgraphs_agent_config)
 
 add_library(sgraphs_agent_daemon daemon.cpp daemon_state.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "agent/fusion/fusion_config.hpp"
+#include "agent/input/lidar_odometry.hpp"
 #include "agent/slam/slam_config.hpp"
 #include "broker/broker_config.hpp"
 #include "common/dds/dds_config.hpp"
@@ -44,6 +45,7 @@ struct InputSection {
   std::string cloud_topic = "/points";  // bag, ros2: sensor_msgs/PointCloud2
   std::string odom_topic = "/odom";     // bag, ros2: nav_msgs/Odometry (odometry: wheel)
   std::string odometry = "wheel";       // wheel (the source's odometry) | lidar (scan-to-map)
+  input::LidarOdometrySettings lidar_odometry;  // odometry: lidar
   ExtrinsicSection T_base_lidar;        // bag, ros2: the cloud's frame in the odometry's child frame
   double rate = 1.0;              // replay speed; 0 = as fast as possible
   double start_unix_s = 0.0;      // wall-clock instant of robot time 0 (shared by agents that
