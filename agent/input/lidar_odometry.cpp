@@ -12,9 +12,7 @@ namespace sgraphs::input {
 namespace {
 
 RegistrationSettings registrationSettings(const LidarOdometrySettings& s) {
-  RegistrationSettings r;
-  r.downsampling_resolution_m = s.downsampling_resolution_m;
-  r.num_neighbors = s.num_neighbors;
+  RegistrationSettings r;  // what alignVGICP reads; the scan is prepared by prepareScan()
   r.voxel_resolution_m = s.voxel_resolution_m;
   r.coarse_voxel_resolution_m = 0.0;  // one stage: the prediction is close
   r.max_iterations = s.max_iterations;

@@ -6,3 +6,7 @@ if(TARGET sgraphs_lidar_odometry AND TARGET sgraphs_eval)
   sgraphs_add_test(lidar_odometry_tests SOURCES lidar_odometry_test.cpp
                    LIBS sgraphs_lidar_odometry sgraphs_eval sgraphs_sim LABELS unit)
 endif()
+if(TARGET sgraphs_agent_config)
+  sgraphs_add_test(lidar_odometry_config_tests SOURCES lidar_odometry_config_test.cpp
+                   LIBS sgraphs_agent_config LABELS unit)
+endif()
