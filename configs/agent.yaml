@@ -32,6 +32,8 @@ input:
     keyframe_angle_deg: 10.0      # ... or this rotation since the last one (deg)
     max_iterations: 10            # VGICP iterations per scan
     gravity_aligned: false        # solve x, y, z, yaw only: keep the first scan's roll and pitch (level robots)
+    retry_inlier_ratio: 0.8       # below this fraction of points in a map voxel, register again coarse first
+    coarse_voxel_resolution_m: 1.5 # voxel of that coarse map (m); <= voxel_resolution_m: no retry
     min_inlier_ratio: 0.3         # below this fraction of points in a map voxel, keep the prediction
     num_threads: 1                # threads of the covariances and the cost reduction
   T_base_lidar:                   # the LiDAR's pose on the robot (ROS: the base -> lidar transform)

@@ -67,6 +67,34 @@ void LidarOdometry::addKeyframe(const Isometry3& T_odom_sensor, PreparedCloud cl
   for (const Keyframe& k : keyframes_) {
     local_map_.insert(k.cloud.points, k.cloud.covariances, k.T_odom_sensor);
   }
+  coarse_map_built_ = false;
+}
+
+const GaussianVoxelMap& LidarOdometry::coarseMap() {
+  if (!coarse_map_built_) {
+    coarse_map_ = GaussianVoxelMap(settings_.coarse_voxel_resolution_m);
+    for (const Keyframe& k : keyframes_) {
+      coarse_map_.insert(k.cloud.points, k.cloud.covariances, k.T_odom_sensor);
+    }
+    coarse_map_built_ = true;
+  }
+  return coarse_map_;
+}
+
+RegistrationResult LidarOdometry::registerToMap(const PreparedCloud& cloud,
+                                                const Isometry3& T_guess) {
+  RegistrationResult result =
+      alignVGICP(local_map_, cloud.points, cloud.covariances, T_guess, registration_);
+  if (result.inlier_ratio >= settings_.retry_inlier_ratio ||
+      !(settings_.coarse_voxel_resolution_m > settings_.voxel_resolution_m)) {
+    return result;
+  }
+  const RegistrationResult coarse =
+      alignVGICP(coarseMap(), cloud.points, cloud.covariances, T_guess, registration_);
+  RegistrationResult retry = alignVGICP(local_map_, cloud.points, cloud.covariances,
+                                        coarse.T_target_source, registration_);
+  retry.iterations += coarse.iterations + result.iterations;
+  return retry.inlier_ratio > result.inlier_ratio ? retry : result;
 }
 
 LidarOdometryResult LidarOdometry::registerScan(PointCloud& points_sensor,
@@ -83,8 +111,7 @@ LidarOdometryResult LidarOdometry::registerScan(PointCloud& points_sensor,
   result.T_odom_sensor_predicted = orthonormalised(T_previous * motion);
   Isometry3 T_odom_sensor = result.T_odom_sensor_predicted;
   if (!local_map_.empty()) {  // 4: scan to local map
-    result.registration = alignVGICP(local_map_, cloud.points, cloud.covariances,
-                                     result.T_odom_sensor_predicted, registration_);
+    result.registration = registerToMap(cloud, result.T_odom_sensor_predicted);
     result.registered = result.registration.inlier_ratio >= settings_.min_inlier_ratio;
     if (result.registered) T_odom_sensor = orthonormalised(result.registration.T_target_source);
   }

@@ -6,7 +6,10 @@
 //      T_pred = T_{k-1} Delta_k, with Delta_{k-1} = T_{k-2}^-1 T_{k-1} the last motion;
 //   2. deskew the sweep with the predicted motion (agent/input/deskew.hpp), when it has times;
 //   3. crop by range, voxel-downsample, per-point covariances;
-//   4. register to the local map from T_pred: T_k = VGICP(map, scan, T_pred);
+//   4. register to the local map from T_pred: T_k = VGICP(map, scan, T_pred); when few points
+//      find a map voxel (the prediction was far off: the start or end of a turn in place),
+//      register again coarse to fine, a coarser voxel map first widening the basin, and keep
+//      whichever result has more points in map voxels;
 //   5. when T_k moved more than a keyframe distance or angle from the last keyframe, add the
 //      scan to the local map (the last map_keyframes keyframes, in the odometry frame).
 //
@@ -45,6 +48,10 @@ struct LidarOdometrySettings {
   // Registration.
   int max_iterations = 10;  // VGICP Levenberg-Marquardt iterations
   bool gravity_aligned = false;  // x, y, z, yaw only (see above)
+  // Below this fraction of source points in a map voxel, the scan is registered again from
+  // the prediction on a coarser map first (m, the voxel); <= voxel_resolution_m: never.
+  double retry_inlier_ratio = 0.8;
+  double coarse_voxel_resolution_m = 1.5;
   // A registration with fewer source points in a map voxel than this fraction is not trusted:
   // the prediction is kept (open space, a scan that sees nothing of the map).
   double min_inlier_ratio = 0.3;
@@ -83,6 +90,8 @@ class LidarOdometry {
   Isometry3 predictMotion(double dt_s) const;
   bool isKeyframe(const Isometry3& T_odom_sensor) const;
   void addKeyframe(const Isometry3& T_odom_sensor, PreparedCloud cloud);
+  RegistrationResult registerToMap(const PreparedCloud& cloud, const Isometry3& T_guess);
+  const GaussianVoxelMap& coarseMap();
 
   LidarOdometrySettings settings_;
   RegistrationSettings registration_;
@@ -93,6 +102,8 @@ class LidarOdometry {
   std::size_t scans_ = 0;
   std::deque<Keyframe> keyframes_;
   GaussianVoxelMap local_map_;
+  GaussianVoxelMap coarse_map_;  // the same keyframes in coarser voxels, built when first needed
+  bool coarse_map_built_ = false;
 };
 
 // Range crop, voxel downsampling and covariances: what a scan goes through before registration.
