@@ -49,9 +49,9 @@ struct LidarOdometrySettings {
   int max_iterations = 10;  // VGICP Levenberg-Marquardt iterations
   bool gravity_aligned = false;  // x, y, z, yaw only (see above)
   // Below this fraction of source points in a map voxel, the scan is registered again from
-  // the prediction on a coarser map first (m, the voxel); <= voxel_resolution_m: never.
+  // the prediction, on a map of coarse_voxel_resolution_m voxels first, then on the local map.
   double retry_inlier_ratio = 0.8;
-  double coarse_voxel_resolution_m = 1.5;
+  double coarse_voxel_resolution_m = 1.5;  // (m); <= voxel_resolution_m: no retry
   // A registration with fewer source points in a map voxel than this fraction is not trusted:
   // the prediction is kept (open space, a scan that sees nothing of the map).
   double min_inlier_ratio = 0.3;
