@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -89,10 +90,11 @@ LidarOdometrySettings coarse() {
   return s;
 }
 
-void BM_LidarOdometry(benchmark::State& state, const char* robot, Variant variant) {
+void BM_LidarOdometry(benchmark::State& state, const char* robot, Variant variant,
+                      std::uint64_t seed = 1) {
   variant.settings.num_threads = 1;
   for (auto _ : state) {
-    const sim::Simulation simulation(sim::loadScenario("construction_site"), 1, robot);
+    const sim::Simulation simulation(sim::loadScenario("construction_site"), seed, robot);
     const sim::RobotRun& run = *simulation.robot(robot);
     LidarOdometry odometry(variant.settings);
     std::vector<Isometry3> lidar, truth, wheel;
@@ -150,6 +152,13 @@ BENCHMARK_CAPTURE(BM_LidarOdometry, a_gravity_aligned, "a", kGravity)->Unit(benc
 BENCHMARK_CAPTURE(BM_LidarOdometry, b_gravity_aligned, "b", kGravity)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_LidarOdometry, a_coarse, "a", kCoarse)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_LidarOdometry, b_coarse, "b", kCoarse)->Unit(benchmark::kSecond)->Iterations(1);
+// Other seeds: the LiDAR noise and the wheel odometry's drift change (--benchmark_filter=seed).
+BENCHMARK_CAPTURE(BM_LidarOdometry, a_seed2, "a", kDefault, 2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_LidarOdometry, b_seed2, "b", kDefault, 2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_LidarOdometry, a_seed3, "a", kDefault, 3)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_LidarOdometry, b_seed3, "b", kDefault, 3)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_LidarOdometry, a_seed4, "a", kDefault, 4)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_LidarOdometry, b_seed4, "b", kDefault, 4)->Unit(benchmark::kSecond)->Iterations(1);
 
 // Deskewing one VLP-16-sized sweep (28.8k points, 1800 distinct times) on one thread.
 void BM_DeskewSweep(benchmark::State& state) {
