@@ -10,8 +10,10 @@
 
 namespace sgraphs::input {
 
-// input.type sim | dataset: the source; none: nullptr. Throws std::runtime_error naming the
-// scenario, dataset or robot when the source cannot start.
+// input.type sim | dataset: the source; none: nullptr. With input.odometry lidar it is wrapped
+// in a LidarOdometrySource (input.lidar_odometry), otherwise in a DeskewSource (a no-op for
+// scans without per-point times). Throws std::runtime_error naming the scenario, dataset or
+// robot when the source cannot start.
 std::unique_ptr<SensorSource> makeSensorSource(const agent::InputSection& input);
 
 }  // namespace sgraphs::input
