@@ -1,8 +1,11 @@
 # sgraphs_agent_input: the interface an agent consumes (SensorSource), header only, over common.
 # sgraphs_ros_input: ROS recordings (MCAP, rosbag2 sqlite3), their decoders (CDR, PointCloud2)
 # and RosSource, which pairs clouds with odometry.
-# sgraphs_agent_inputs: input.type -> source (simulator, dataset, recording), for the programs
-# that offer them; the daemon library takes a source and links neither the simulator nor this.
+# sgraphs_lidar_odometry: deskewing and LiDAR-only odometry (scan-to-local-map VGICP), and the
+# two sources that wrap another with them (input.odometry lidar, and deskewing for wheel).
+# sgraphs_agent_inputs: input.type -> source (simulator, dataset, recording, live topics), for
+# the programs that offer them; the daemon library takes a source and links neither the
+# simulator nor this.
 add_library(sgraphs_agent_input INTERFACE)
 target_include_directories(sgraphs_agent_input INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sgraphs_agent_input INTERFACE sgraphs_common)
@@ -24,9 +27,15 @@ target_link_libraries(sgraphs_ros2_live PUBLIC sgraphs_agent_input sgraphs_dds
                       PRIVATE sgraphs_ros2_idl spdlog::spdlog)
 sgraphs_warnings(sgraphs_ros2_live)
 
+add_library(sgraphs_lidar_odometry deskew.cpp deskew_source.cpp lidar_odometry.cpp
+            lidar_odometry_source.cpp)
+target_link_libraries(sgraphs_lidar_odometry PUBLIC sgraphs_agent_input sgraphs_registration)
+sgraphs_warnings(sgraphs_lidar_odometry)
+
 add_library(sgraphs_agent_inputs source_factory.cpp)
 target_link_libraries(sgraphs_agent_inputs PUBLIC sgraphs_agent_input sgraphs_agent_config
-                      PRIVATE sgraphs_sim sgraphs_ros_input sgraphs_ros2_live)
+                      PRIVATE sgraphs_sim sgraphs_ros_input sgraphs_ros2_live
+                              sgraphs_lidar_odometry)
 sgraphs_warnings(sgraphs_agent_inputs)
 
 # ---- ROS 1 bags (sgraphs_ros1_input) ----------------------------------------------------------

@@ -1,12 +1,13 @@
 #include "agent/input/source_factory.hpp"
 
+#include "agent/input/deskew_source.hpp"
+#include "agent/input/lidar_odometry_source.hpp"
 #include "agent/input/ros/recording.hpp"
 #include "agent/input/ros/ros2_live.hpp"
 #include "agent/input/ros/ros_source.hpp"
 #include "sim/sensor_sources.hpp"
 
 namespace sgraphs::input {
-
 namespace {
 
 // R = Rz(yaw) Ry(pitch) Rx(roll), as the config documents it.
@@ -47,15 +48,27 @@ std::unique_ptr<SensorSource> makeRos2Source(const agent::InputSection& input, d
   return std::make_unique<ros::RosSource>(ros::openRos2Live(dds, options.topics, live), options);
 }
 
-}  // namespace
-
-std::unique_ptr<SensorSource> makeSensorSource(const agent::InputSection& input, const dds::DdsConfig& dds,
-                                               const std::atomic<bool>* stop) {
+std::unique_ptr<SensorSource> makeRawSource(const agent::InputSection& input, const dds::DdsConfig& dds,
+                                            const std::atomic<bool>* stop) {
   if (input.type == "sim") return sim::makeSimSource(input.scenario, input.seed, input.robot);
   if (input.type == "dataset") return sim::makeDatasetSource(input.path);
   if (input.type == "bag") return makeBagSource(input);
   if (input.type == "ros2") return makeRos2Source(input, dds, stop);
   return nullptr;
+}
+
+}  // namespace
+
+std::unique_ptr<SensorSource> makeSensorSource(const agent::InputSection& input, const dds::DdsConfig& dds,
+                                               const std::atomic<bool>* stop) {
+  std::unique_ptr<SensorSource> source = makeRawSource(input, dds, stop);
+  if (!source) return nullptr;
+  // LiDAR odometry deskews with its own motion estimate; wheel odometry's scans are deskewed
+  // with the odometry's motion when they carry per-point times (otherwise nothing changes).
+  if (input.odometry == "lidar") {
+    return std::make_unique<LidarOdometrySource>(std::move(source), input.lidar_odometry);
+  }
+  return std::make_unique<DeskewSource>(std::move(source));
 }
 
 }  // namespace sgraphs::input
