@@ -50,7 +50,7 @@ class Recordings : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!fs::exists(kWriterDir + "/node_modules/@mcap/core")) {
-      skip_ = "no " + kWriterDir + "/node_modules (scripts/setup runs npm ci there)";
+      missing_ = "no " + kWriterDir + "/node_modules/@mcap/core (scripts/setup runs npm ci there)";
       return;
     }
     dir_ = (fs::temp_directory_path() / ("sgraphs-recording-test-" + std::to_string(::getpid()))).string();
@@ -96,7 +96,7 @@ class Recordings : public ::testing::Test {
   }
 
   void SetUp() override {
-    if (!skip_.empty()) GTEST_SKIP() << skip_;
+    ASSERT_TRUE(missing_.empty()) << missing_;
     ASSERT_FALSE(sim_report_.is_null()) << "the reference run failed";
   }
 
@@ -148,7 +148,7 @@ class Recordings : public ::testing::Test {
     for (const auto& w : words) EXPECT_NE(r.log.find(w), std::string::npos) << "'" << w << "' not in:\n" << r.log;
   }
 
-  static inline std::string skip_, dir_, keyframes_;
+  static inline std::string missing_, dir_, keyframes_;
   static inline AgentRun sim_;
   static inline Json sim_report_;
 };
