@@ -21,6 +21,7 @@ input:
   cloud_topic: /points            # bag, ros2: the sensor_msgs/PointCloud2 topic
   odom_topic: /odom               # bag, ros2: the nav_msgs/Odometry topic (input.odometry wheel)
   odometry: wheel                 # wheel: the source's odometry | lidar: scan-to-local-map registration of the scans
+  deskew: true                    # scans with per-point times: move each point to the frame's stamp by the sweep's motion
   lidar_odometry:                 # input.odometry lidar: scans registered to a local map (VGICP)
     min_range_m: 0.5              # odometry lidar: points nearer than this are dropped (m)
     max_range_m: 50.0             # and farther than this (m)

@@ -17,6 +17,16 @@ function(sgraphs_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# The Python that writes ROS 1 bags in tests: /usr/bin's (a python3 earlier on PATH, e.g. pyenv's,
+# does not see Debian's python3-rosbag in its dist-packages).
+if(EXISTS /usr/bin/python3)
+  set(sgraphs_ros1_python_default /usr/bin/python3)
+else()
+  find_program(sgraphs_ros1_python_default python3)
+endif()
+set(SGRAPHS_ROS1_PYTHON ${sgraphs_ros1_python_default} CACHE FILEPATH
+    "Python with python3-rosbag, for the ROS 1 bag tests")
+
 # SGRAPHS_TEST_DIRS narrows the suite for development; the default is every test/<dir>.
 set(SGRAPHS_TEST_DIRS "" CACHE STRING "Test directories to build (empty: all)")
 file(GLOB dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -45,6 +45,7 @@ struct InputSection {
   std::string cloud_topic = "/points";  // bag, ros2: sensor_msgs/PointCloud2
   std::string odom_topic = "/odom";     // bag, ros2: nav_msgs/Odometry (odometry: wheel)
   std::string odometry = "wheel";       // wheel (the source's odometry) | lidar (scan-to-map)
+  bool deskew = true;                   // scans with per-point times: undo the sweep's motion
   input::LidarOdometrySettings lidar_odometry;  // odometry: lidar
   ExtrinsicSection T_base_lidar;        // bag, ros2: the cloud's frame in the odometry's child frame
   double rate = 1.0;              // replay speed; 0 = as fast as possible

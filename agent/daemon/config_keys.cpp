@@ -92,6 +92,8 @@ Keys agentKeys(AgentConfig& c) {
        "bag, ros2: the nav_msgs/Odometry topic (input.odometry wheel)"},
       {"input.odometry", &c.input.odometry, oneOf({"wheel", "lidar"}),
        "wheel: the source's odometry | lidar: scan-to-local-map registration of the scans"},
+      {"input.deskew", &c.input.deskew, anyValue(),
+       "scans with per-point times: move each point to the frame's stamp by the sweep's motion"},
       {"input.lidar_odometry.min_range_m", &c.input.lidar_odometry.min_range_m, atLeast(0),
        "odometry lidar: points nearer than this are dropped (m)"},
       {"input.lidar_odometry.max_range_m", &c.input.lidar_odometry.max_range_m, above(0),

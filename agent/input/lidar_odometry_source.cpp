@@ -5,13 +5,14 @@
 namespace sgraphs::input {
 
 LidarOdometrySource::LidarOdometrySource(std::unique_ptr<SensorSource> inner,
-                                         const LidarOdometrySettings& settings)
-    : inner_(std::move(inner)), odometry_(settings) {}
+                                         const LidarOdometrySettings& settings, bool deskew)
+    : inner_(std::move(inner)), odometry_(settings), deskew_(deskew) {}
 
 std::optional<SensorFrame> LidarOdometrySource::next() {
   std::optional<SensorFrame> frame = inner_->next();
   if (!frame) return std::nullopt;
   TimedScan scan = inner_->timedScan(*frame);
+  if (!deskew_) scan.time_s.clear();
   last_result_ = odometry_.registerScan(scan.points_sensor, scan.time_s, frame->stamp_s);
   if (odometry_.scans() > 1 && !last_result_.registered) ++rejected_;
   last_index_ = frame->index;

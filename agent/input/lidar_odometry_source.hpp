@@ -16,7 +16,9 @@ namespace sgraphs::input {
 
 class LidarOdometrySource final : public SensorSource {
  public:
-  LidarOdometrySource(std::unique_ptr<SensorSource> inner, const LidarOdometrySettings& settings);
+  // deskew false: the scans' per-point times are ignored (input.deskew).
+  LidarOdometrySource(std::unique_ptr<SensorSource> inner, const LidarOdometrySettings& settings,
+                      bool deskew = true);
 
   std::optional<SensorFrame> next() override;
   // The deskewed scan of the frame next() returned last; an earlier frame's scan is the inner
@@ -36,6 +38,7 @@ class LidarOdometrySource final : public SensorSource {
   std::optional<std::size_t> last_index_;
   PointCloud last_points_sensor_;  // deskewed
   std::size_t rejected_ = 0;
+  bool deskew_ = true;
 };
 
 }  // namespace sgraphs::input

@@ -66,8 +66,9 @@ std::unique_ptr<SensorSource> makeSensorSource(const agent::InputSection& input,
   // LiDAR odometry deskews with its own motion estimate; wheel odometry's scans are deskewed
   // with the odometry's motion when they carry per-point times (otherwise nothing changes).
   if (input.odometry == "lidar") {
-    return std::make_unique<LidarOdometrySource>(std::move(source), input.lidar_odometry);
+    return std::make_unique<LidarOdometrySource>(std::move(source), input.lidar_odometry, input.deskew);
   }
+  if (!input.deskew) return source;
   return std::make_unique<DeskewSource>(std::move(source));
 }
 

@@ -20,6 +20,11 @@ if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim)
   target_include_directories(recording_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   sgraphs_warnings(recording_integration_tests)
   add_dependencies(recording_integration_tests sgraphs-agent sgraphs-eval sgraphs-sim)
+  if(TARGET sgraphs_ros1_input)  # .bag files through the agent too
+    target_compile_definitions(recording_integration_tests PRIVATE
+      SGRAPHS_ROS1_PYTHON="${SGRAPHS_ROS1_PYTHON}"
+      SGRAPHS_ROS1_WRITE_BAG="${PROJECT_SOURCE_DIR}/test/input_ros1/write_bag.py")
+  endif()
   add_test(NAME Recordings.McapAndRosbag2ThroughTheAgent COMMAND recording_integration_tests)
   set_tests_properties(Recordings.McapAndRosbag2ThroughTheAgent PROPERTIES LABELS integration TIMEOUT 900)
 endif()

@@ -72,6 +72,13 @@ class Recordings : public ::testing::Test {
     ASSERT_EQ(run("python3 " + kSource + "/test/input/write_db3.py" + dataset + " --frames " + keyframes_ +
                       " --out " + dir_ + "/a_rosbag2", dir_ + "/write_db3.log"), 0)
         << readText(dir_ + "/write_db3.log");
+#ifdef SGRAPHS_ROS1_WRITE_BAG
+    // A ROS 1 bag by Debian's python3-rosbag: odometry of the sensor itself (no T_base_lidar).
+    ASSERT_EQ(run(std::string(SGRAPHS_ROS1_PYTHON) + " " + SGRAPHS_ROS1_WRITE_BAG + " " + dir_ + "/world/a " + dir_ +
+                      "/a_ros1.bag --compression lz4 --cloud-topic /points --frames " + keyframes_,
+                  dir_ + "/write_ros1.log"), 0)
+        << readText(dir_ + "/write_ros1.log");
+#endif
     // Small broken recordings: the first keyframes' clouds only.
     {
       std::ifstream in(keyframes_);
@@ -126,8 +133,8 @@ class Recordings : public ::testing::Test {
                      " --set input.T_base_lidar.x=0.1 --set input.T_base_lidar.z=0.3 " + extra, name);
   }
 
-  void expectSameMapAsSim(const std::string& recording, const std::string& name) {
-    const AgentRun r = bag(recording, name);
+  void expectSameMapAsSim(const std::string& recording, const std::string& name, const std::string& extra = "") {
+    const AgentRun r = bag(recording, name, extra);
     ASSERT_EQ(r.exit_code, 0) << r.log;
     const Json report = evaluate(name);
     ASSERT_FALSE(report.is_null());
@@ -156,6 +163,14 @@ class Recordings : public ::testing::Test {
 TEST_F(Recordings, McapLz4GivesTheMapOfTheSimulatedRun) { expectSameMapAsSim(dir_ + "/a_lz4.mcap", "bag_lz4"); }
 TEST_F(Recordings, McapZstdGivesTheMapOfTheSimulatedRun) { expectSameMapAsSim(dir_ + "/a_zstd.mcap", "bag_zstd"); }
 TEST_F(Recordings, Rosbag2Sqlite3GivesTheMapOfTheSimulatedRun) { expectSameMapAsSim(dir_ + "/a_rosbag2", "bag_db3"); }
+#ifdef SGRAPHS_ROS1_WRITE_BAG
+TEST_F(Recordings, Ros1BagGivesTheMapOfTheSimulatedRun) {
+  // The bag's per-point times are made up from azimuth (write_bag.py); its points were cast from
+  // one pose, so there is no motion to undo.
+  expectSameMapAsSim(dir_ + "/a_ros1.bag", "bag_ros1",
+                     "--set input.T_base_lidar.x=0 --set input.T_base_lidar.z=0 --set input.deskew=false");
+}
+#endif
 
 TEST_F(Recordings, TruncatedMcapEndsWithExit3) {
   const std::string cut = dir_ + "/cut.mcap";

@@ -3,15 +3,7 @@ if(TARGET sgraphs_ros1_input)
   sgraphs_add_test(input_ros1_serialization_test SOURCES ros1_serialization_test.cpp
                    LIBS sgraphs_ros1_input LABELS unit)
 
-  # Bags written by Debian's python3-rosbag from a simulator export. That Python is /usr/bin's
-  # (a python3 earlier on PATH, e.g. pyenv's, does not see Debian's dist-packages).
-  if(EXISTS /usr/bin/python3)
-    set(sgraphs_ros1_python_default /usr/bin/python3)
-  else()
-    find_program(sgraphs_ros1_python_default python3)
-  endif()
-  set(SGRAPHS_ROS1_PYTHON ${sgraphs_ros1_python_default} CACHE FILEPATH
-      "Python with python3-rosbag, for the ROS 1 bag tests")
+  # Bags written by Debian's python3-rosbag from a simulator export (SGRAPHS_ROS1_PYTHON).
   # One CTest test for the whole binary, not one per test case: the export and bags it reads are
   # written once per process (about 8 s), which per-case processes would repeat 17 times.
   add_executable(input_ros1_bag_test ros1_bag_test.cpp)

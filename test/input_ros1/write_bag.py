@@ -116,6 +116,8 @@ def main():
     parser.add_argument("--cloud-topic", default="/velodyne_points")
     parser.add_argument("--odom-topic", default="/odom")
     parser.add_argument("--frame-id", default="velodyne")
+    parser.add_argument("--frames", metavar="STAMPS",
+                        help="only the clouds of frames whose stamp (s, first column) is listed here")
     parser.add_argument("--unfinished", metavar="COPY",
                         help="also copy the bag to COPY before closing it: a recording cut off (no index)")
     args = parser.parse_args()
@@ -124,6 +126,10 @@ def main():
     poses = read_tum(args.robot_dir)
     if len(poses) != len(frames):
         sys.exit(f"{args.robot_dir}: odometry.tum has {len(poses)} poses, frames.txt {len(frames)} frames")
+    wanted = None
+    if args.frames:
+        with open(args.frames) as f:
+            wanted = [float(line.split()[0]) for line in f if line.strip() and not line.startswith("#")]
     clouds = odometry = 0
     with rosbag.Bag(args.out, "w", compression=args.compression) as bag:
         for (index, stamp_s, has_scan), pose in zip(frames, poses):
@@ -137,7 +143,8 @@ def main():
             imu.header.frame_id = "imu"
             bag.write("/imu", imu, t)
             scan_path = os.path.join(args.robot_dir, "scans", f"{index:06d}.bin")
-            if has_scan and os.path.exists(scan_path):
+            listed = wanted is None or any(abs(w - stamp_s) < 1e-3 for w in wanted)
+            if has_scan and listed and os.path.exists(scan_path):
                 bag.write(args.cloud_topic, cloud_message(scan_path, t, args.frame_id), t)
                 clouds += 1
         if args.unfinished:
