@@ -88,6 +88,7 @@ void Daemon::playInput() {
   if (!session_ || input_ended_s_ >= 0.0) return;
   constexpr double kInputSliceS = 0.05;
   try {
+    session_->poll();
     if (config_.input.rate <= 0.0) {
       session_->step();
     } else {
@@ -150,9 +151,8 @@ void Daemon::run(const std::atomic<bool>& stop) {
     if (lingeredEnough() || !input_error_.empty()) break;
     // Wait for events until the next thing is due; while replaying as fast as possible or
     // behind the replay clock, only drain what is queued.
-    const bool busy = session_ && input_ended_s_ < 0.0 &&
-                      (config_.input.rate <= 0.0 ||
-                       (!session_->ended() && session_->nextStamp() <= replayClock()));
+    const bool busy = session_ && input_ended_s_ < 0.0 && session_->hasFrame() &&
+                      (config_.input.rate <= 0.0 || session_->nextStamp() <= replayClock());
     auto timeout = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::min(next_tick, next_stats) - std::chrono::steady_clock::now());
     timeout = std::clamp(timeout, std::chrono::milliseconds(1), std::chrono::milliseconds(busy ? 1 : 20));

@@ -29,10 +29,10 @@ void Daemon::resumeFromState() {
     throw StateError("the saved state file '" + state_store_->statePath().string() +
                      "': " + e.what());
   }
-  if (config_.input.rate > 0.0 && !shared_clock && !session_->ended()) {
+  if (config_.input.rate > 0.0 && !shared_clock && session_->hasFrame()) {
     clock_start_unix_s_ = record.unix_s - session_->nextStamp() / config_.input.rate;
   }
-  record.resumed_robot_time_s = session_->ended() ? session_->robotTime() : session_->nextStamp();
+  record.resumed_robot_time_s = session_->hasFrame() ? session_->nextStamp() : session_->robotTime();
   record.keyframes = session_->keyframes();
   record.planes = session_->planes();
   record.rooms = session_->rooms();

@@ -44,7 +44,7 @@ Session::Session(const AgentConfig& config, Transport& transport, std::unique_pt
       publisher_(config.publish),
       broker_(brokerConfig(config)),
       fusion_(config.agent.name, config.fusion) {
-  pending_ = source_->next();
+  poll();
   spdlog::info("input: {} '{}' robot {} ({:.0f} s of motion)", config.input.type,
                config.input.type == "sim" ? config.input.scenario : config.input.path,
                source_->robot(), source_->duration_s());
@@ -69,7 +69,14 @@ void Session::step() {
     publishDescriptors();
     publishVertices();
   }
+  pending_.reset();
+  poll();
+}
+
+void Session::poll() {
+  if (pending_ || ended_ || !source_->ready()) return;
   pending_ = source_->next();
+  ended_ = !pending_;
 }
 
 SessionState Session::state() const {
@@ -95,7 +102,9 @@ std::uint64_t Session::restore(SessionState s, std::optional<double> due_s) {
   fusion_.mapChanged();
   robot_time_s_ = s.robot_time_s;
   played_ = true;
+  const bool had_frame = pending_.has_value();
   const std::uint64_t skipped = input::resumeInput(*source_, pending_, s.next_frame, due_s);
+  if (!s.next_frame || (had_frame && !pending_)) ended_ = true;  // played to the end before, or now
   republish();
   return skipped;
 }

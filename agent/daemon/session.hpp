@@ -32,7 +32,11 @@ class Session : public Inbox {
 
   // Robot time of the next odometry frame; +inf once the input has ended.
   double nextStamp() const;
-  bool ended() const { return !pending_; }
+  bool ended() const { return ended_; }
+  // Takes the next frame from the input when it has one without waiting (a live robot may not
+  // yet); step() plays it. Throws input::InputError on bad data.
+  void poll();
+  bool hasFrame() const { return pending_.has_value(); }
   // Processes the next frame (a keyframe triggers the per-keyframe step and publishing).
   void step();
   // One broker round at robot time now_s: geometry requests and alignments go out, then the
@@ -93,6 +97,7 @@ class Session : public Inbox {
   Transport& transport_;
   std::unique_ptr<input::SensorSource> source_;
   std::optional<input::SensorFrame> pending_;
+  bool ended_ = false;  // the input has no more frames
   std::unique_ptr<slam::SGraph> sgraph_;
   Publisher publisher_;
   broker::GraphBroker broker_;

@@ -19,6 +19,7 @@ class DeskewSource final : public SensorSource {
   explicit DeskewSource(std::unique_ptr<SensorSource> inner);
 
   std::optional<SensorFrame> next() override;
+  bool ready() override { return inner_->ready(); }
   PointCloud scan(const SensorFrame& frame) override;
   TimedScan timedScan(const SensorFrame& frame) override;  // deskewed: the times are dropped
   const std::string& robot() const override { return inner_->robot(); }

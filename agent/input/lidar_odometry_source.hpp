@@ -21,6 +21,7 @@ class LidarOdometrySource final : public SensorSource {
                       bool deskew = true);
 
   std::optional<SensorFrame> next() override;
+  bool ready() override { return inner_->ready(); }
   // The deskewed scan of the frame next() returned last; an earlier frame's scan is the inner
   // source's, as it was recorded (consumers ask for the frame they were just given).
   PointCloud scan(const SensorFrame& frame) override;

@@ -33,6 +33,9 @@ class SensorSource {
  public:
   virtual ~SensorSource() = default;
   virtual std::optional<SensorFrame> next() = 0;          // odometry, in time order; nullopt at end
+  // Whether next() returns without waiting for data. Live sources wait for their robot; the
+  // daemon asks first so that it goes on serving its peers meanwhile. Files are always ready.
+  virtual bool ready() { return true; }
   virtual PointCloud scan(const SensorFrame& frame) = 0;  // points in the sensor frame (lazy)
   // The same points with their times; sources that know no times return none.
   virtual TimedScan timedScan(const SensorFrame& frame) { return {scan(frame), {}}; }

@@ -17,6 +17,9 @@ class ListStream final : public MessageStream {
     if (next_ >= messages_.size()) return std::nullopt;
     return messages_[next_++];
   }
+  // A live stream's view: only the first `arrived` messages are there yet (-1: all, and the end).
+  bool ready() override { return arrived < 0 || next_ < static_cast<std::size_t>(arrived); }
+  int arrived = -1;
   const std::string& name() const override { return name_; }
   double duration_s() const override { return 3.0; }
 
@@ -72,6 +75,29 @@ TEST(RosSource, PairsCloudsWithInterpolatedOdometry) {
   EXPECT_EQ(source.counts().paired, 2u);
   EXPECT_EQ(source.counts().before_first_odometry, 1u);
   EXPECT_EQ(source.counts().after_last_odometry, 1u);
+}
+
+TEST(RosSource, IsReadyOnceACloudHasItsOdometryAndNeverWaitsBefore) {
+  const double epoch = 1700000000.0;
+  auto stream = std::make_unique<ListStream>(std::vector<RosMessage>{
+      test::odometryAt(epoch + 0.0, {0, 0, 0}, 0.0),
+      test::xyzCloud({{1, 2, 3}}, epoch + 0.5),
+      test::odometryAt(epoch + 1.0, {1, 0, 0}, 0.0),
+  });
+  ListStream& live = *stream;
+  RosSource source(std::move(stream), options());
+  live.arrived = 0;
+  EXPECT_FALSE(source.ready());
+  live.arrived = 2;  // the cloud, but no odometry after it yet
+  EXPECT_FALSE(source.ready());
+  live.arrived = 3;
+  ASSERT_TRUE(source.ready());
+  const auto frame = source.next();
+  ASSERT_TRUE(frame);
+  EXPECT_NEAR(frame->T_odom_sensor.translation().x(), 0.5 + 0.2, 1e-9);  // halfway, then T_base_lidar
+  live.arrived = -1;  // the end
+  EXPECT_TRUE(source.ready());
+  EXPECT_FALSE(source.next());
 }
 
 TEST(RosSource, StampsGoingBackwardsNameTopicAndStamps) {

@@ -27,6 +27,9 @@ class MessageStream {
   // time; a live subscription's arrival); nullopt at the end. Throws InputError with a message
   // that names the file or topic and what is wrong.
   virtual std::optional<RosMessage> next() = 0;
+  // Whether next() returns (a message, the end or an error) without waiting; recordings are
+  // always ready, live topics once a message is queued or the input has ended.
+  virtual bool ready() { return true; }
   // What the stream reads, for messages: the file, or "ROS 2 topics on domain N".
   virtual const std::string& name() const = 0;
   // The length of the recording in seconds (last minus first message stamp) where the stream

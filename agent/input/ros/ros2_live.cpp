@@ -195,8 +195,15 @@ class Ros2LiveStream::Impl {
     participant_.get()->delete_subscriber(subscriber_);
   }
 
+  bool ready() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!queue_.empty() || ended_ || (options_.stop != nullptr && options_.stop->load())) return true;
+    const auto now = Clock::now();
+    if (last_arrival_) return std::chrono::duration<double>(now - *last_arrival_).count() >= options_.idle_s;
+    return options_.wait_s > 0.0 && std::chrono::duration<double>(now - created_).count() >= options_.wait_s;
+  }
+
   std::optional<RosMessage> next() {
-    const auto started = Clock::now();
     const auto check = std::chrono::duration<double>(kStopCheckS);
     std::unique_lock<std::mutex> lock(mutex_);
     while (queue_.empty()) {
@@ -211,7 +218,7 @@ class Ros2LiveStream::Impl {
           logSummary("no message for input.ros2_idle_s");
           return std::nullopt;
         }
-      } else if (options_.wait_s > 0.0 && std::chrono::duration<double>(now - started).count() >= options_.wait_s) {
+      } else if (options_.wait_s > 0.0 && std::chrono::duration<double>(now - created_).count() >= options_.wait_s) {
         throw InputError(fmt::format("ROS 2 input: no message on {} on domain {} within {:g} s (input.ros2_wait_s)",
                                      topicsText(), participant_.config().domain_id, options_.wait_s));
       }
@@ -273,6 +280,7 @@ class Ros2LiveStream::Impl {
   }
 
   Ros2LiveOptions options_;
+  const Clock::time_point created_ = Clock::now();  // input.ros2_wait_s counts from here
   mutable std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<RosMessage> queue_;
@@ -298,6 +306,7 @@ Ros2LiveStream::Ros2LiveStream(const dds::DdsConfig& dds, const TopicNames& topi
 Ros2LiveStream::~Ros2LiveStream() = default;
 
 std::optional<RosMessage> Ros2LiveStream::next() { return impl_->next(); }
+bool Ros2LiveStream::ready() { return impl_->ready(); }
 
 Ros2LiveCounters Ros2LiveStream::counters() const { return impl_->counters(); }
 

@@ -60,6 +60,7 @@ class Ros2LiveStream : public MessageStream {
   // Blocks until a message arrives. nullopt once stopped, or once idle_s passed without a
   // message after the first one. Throws InputError when no message arrived within wait_s.
   std::optional<RosMessage> next() override;
+  bool ready() override;
   const std::string& name() const override { return name_; }
   double duration_s() const override { return 0.0; }
 

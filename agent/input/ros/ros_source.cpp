@@ -92,6 +92,17 @@ void RosSource::dropped(std::uint64_t& counter, const char* why, std::int64_t st
                seconds(stamp_ns), why);
 }
 
+bool RosSource::paired() const {
+  if (clouds_.empty()) return false;
+  if (options_.topics.odometry.empty() || clouds_.size() > kMaxWaitingClouds) return true;
+  return !odometry_.empty() && odometry_.back().stamp_ns >= nanoseconds(clouds_.front().header.stamp);
+}
+
+bool RosSource::ready() {
+  while (!ended_ && !paired() && stream_->ready()) pull();
+  return ended_ || paired();
+}
+
 std::optional<SensorFrame> RosSource::next() {
   while (true) {
     while (clouds_.empty()) {

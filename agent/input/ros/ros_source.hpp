@@ -47,6 +47,9 @@ class RosSource final : public SensorSource {
   RosSource(std::unique_ptr<MessageStream> stream, RosSourceOptions options);
 
   std::optional<SensorFrame> next() override;
+  // Takes the messages the stream has without waiting; true once a cloud can be paired (or the
+  // stream has ended), so that next() does not wait.
+  bool ready() override;
   PointCloud scan(const SensorFrame& frame) override { return timedScan(frame).points_sensor; }
   TimedScan timedScan(const SensorFrame& frame) override;
   const std::string& robot() const override { return robot_; }
@@ -63,6 +66,7 @@ class RosSource final : public SensorSource {
   };
 
   bool pull();  // reads one message into the queues; false at the end of the stream
+  bool paired() const;  // the front cloud has odometry up to its stamp (or never will)
   void addOdometry(const Odometry& odometry);
   void addCloud(PointCloud2 cloud);
   std::optional<Isometry3> odometryAt(std::int64_t stamp_ns) const;
