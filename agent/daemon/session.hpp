@@ -30,7 +30,8 @@ class Session : public Inbox {
           std::unique_ptr<input::SensorSource> source);
   ~Session() override;
 
-  // Robot time of the next odometry frame; +inf once the input has ended.
+  // Robot time of the next odometry frame; +inf while the input has none (ended, or a live robot
+  // not yet sending).
   double nextStamp() const;
   bool ended() const { return ended_; }
   // Takes the next frame from the input when it has one without waiting (a live robot may not
