@@ -1,0 +1,133 @@
+#include "tools/monitor/fleet_reader.hpp"
+
+#include <cstdio>
+
+#include "agent/daemon/transport.hpp"
+
+namespace sgraphs::monitor {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace topics = agent::topics;
+
+namespace {
+
+Eigen::Isometry3d isometry(const msg::Transform& m) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(m.qw(), m.qx(), m.qy(), m.qz()).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(m.x(), m.y(), m.z());
+  return T;
+}
+
+StatusUpdate plain(const msg::AgentStatus& s) {
+  return {s.agent().to_string(), s.incarnation(), s.stamp_s(), s.state().to_string(),
+          s.keyframes(), s.rooms(), s.planes(), s.peers(), s.bytes_sent(), s.bytes_received(),
+          s.samples_rejected()};
+}
+
+RoomUpdate plain(const msg::RoomVertex& s) {
+  return {s.agent().to_string(), s.room_id(), s.revision(), s.kind(), isometry(s.T_map_room()),
+          s.width_m(), s.length_m()};
+}
+
+PlaneUpdate plain(const msg::PlaneVertex& s) {
+  PlaneUpdate p;
+  p.agent = s.agent().to_string();
+  p.id = s.plane_id();
+  p.revision = s.revision();
+  p.orientation = s.orientation();
+  p.n_map = Eigen::Vector3d(s.n_map()[0], s.n_map()[1], s.n_map()[2]);
+  p.d_map = s.d_map();
+  p.extent_min_map = Eigen::Vector3d(s.extent_min_map()[0], s.extent_min_map()[1], s.extent_min_map()[2]);
+  p.extent_max_map = Eigen::Vector3d(s.extent_max_map()[0], s.extent_max_map()[1], s.extent_max_map()[2]);
+  return p;
+}
+
+AlignmentUpdate plain(const msg::Alignment& s) {
+  return {s.self_agent().to_string(), s.peer_agent().to_string(), s.revision(), isometry(s.T_self_peer()),
+          s.score(), s.rooms().size(), s.withdrawn()};
+}
+
+}  // namespace
+
+template <class T>
+bool FleetReader::accept(const T& sample, const fdds::SampleInfo& info) {
+  // The monitor is no agent: no sample can claim to be ours ("" is never a valid author).
+  auto reason = dds::validate(sample, limits_, "");
+  if (!reason && participant_->writerPartition(info.publication_handle) !=
+                     participant_->partitionOf(dds::authorOf(sample))) {
+    reason = dds::RejectReason::kWrongWriter;
+  }
+  if (!reason) return true;
+  rejected_.add(*reason);
+  std::lock_guard<std::mutex> lock(fleet_.mutex);
+  fleet_.model.onRejected(dds::toString(*reason));
+  return false;
+}
+
+FleetReader::FleetReader(const dds::DdsConfig& config, const dds::SecurityConfig& security,
+                         const dds::ValidationLimits& limits, const std::string& identity,
+                         SharedFleet& fleet)
+    : limits_(limits), fleet_(fleet) {
+  participant_ = std::make_unique<dds::Participant>(config, "sgraphs-monitor", identity, security);
+  auto& p = *participant_;
+  using K = dds::TopicKind;
+  // Every accepted sample goes to the model with its author and serialized size.
+  auto handler = [this](const char* topic, auto on_model) {
+    return [this, topic, on_model](auto&& sample, const fdds::SampleInfo& info) {
+      if (!accept(sample, info)) return;
+      const double now_s = now();
+      const auto bytes = std::decay_t<decltype(sample)>::getCdrSerializedSize(sample);
+      std::lock_guard<std::mutex> lock(fleet_.mutex);
+      fleet_.model.onTraffic(dds::authorOf(sample), topic, bytes, now_s);
+      on_model(fleet_.model, sample, now_s);
+    };
+  };
+  const auto nothing = [](FleetModel&, const auto&, double) {};
+  status_r_ = std::make_unique<dds::Reader<msg::AgentStatus, msg::AgentStatusPubSubType>>(
+      p, topics::kStatus, K::kStatus, traffic_,
+      handler(topics::kStatus, [](FleetModel& m, const msg::AgentStatus& s, double t) { m.onStatus(plain(s), t); }));
+  descriptor_r_ = std::make_unique<dds::Reader<msg::RoomDescriptor, msg::RoomDescriptorPubSubType>>(
+      p, topics::kRoomDescriptors, K::kState, traffic_, handler(topics::kRoomDescriptors, nothing));
+  room_r_ = std::make_unique<dds::Reader<msg::RoomVertex, msg::RoomVertexPubSubType>>(
+      p, topics::kRoomVertices, K::kState, traffic_,
+      handler(topics::kRoomVertices, [](FleetModel& m, const msg::RoomVertex& s, double t) { m.onRoom(plain(s), t); }));
+  plane_r_ = std::make_unique<dds::Reader<msg::PlaneVertex, msg::PlaneVertexPubSubType>>(
+      p, topics::kPlaneVertices, K::kState, traffic_,
+      handler(topics::kPlaneVertices, [](FleetModel& m, const msg::PlaneVertex& s, double t) { m.onPlane(plain(s), t); }));
+  request_r_ = std::make_unique<dds::Reader<msg::GeometryRequest, msg::GeometryRequestPubSubType>>(
+      p, topics::kGeometryRequests, K::kRequest, traffic_, handler(topics::kGeometryRequests, nothing));
+  geometry_r_ = std::make_unique<dds::Reader<msg::RoomGeometry, msg::RoomGeometryPubSubType>>(
+      p, topics::kRoomGeometry, K::kBulk, traffic_, handler(topics::kRoomGeometry, nothing));
+  alignment_r_ = std::make_unique<dds::Reader<msg::Alignment, msg::AlignmentPubSubType>>(
+      p, topics::kAlignments, K::kState, traffic_,
+      handler(topics::kAlignments, [](FleetModel& m, const msg::Alignment& s, double t) { m.onAlignment(plain(s), t); }));
+}
+
+FleetReader::~FleetReader() {
+  // Readers first (their listeners touch the model), then the participant.
+  alignment_r_.reset();
+  geometry_r_.reset();
+  request_r_.reset();
+  plane_r_.reset();
+  room_r_.reset();
+  descriptor_r_.reset();
+  status_r_.reset();
+  participant_.reset();
+}
+
+double FleetReader::now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+std::string FleetReader::guidPrefix() const {
+  const auto& prefix = participant_->get()->guid().guidPrefix;
+  std::string text;
+  char byte[3];
+  for (const auto b : prefix.value) {
+    std::snprintf(byte, sizeof(byte), "%02x", static_cast<unsigned>(b));
+    text += byte;
+  }
+  return text;
+}
+
+}  // namespace sgraphs::monitor

@@ -1,0 +1,222 @@
+// sgraphs-monitor: a read-only view of a fleet on one DDS domain. Reads every fleet topic (no
+// DataWriter at all), keeps the fleet model, and shows it: a table refreshed in place on a
+// terminal, log lines otherwise, a live web page (--http) and a Foxglove server (--foxglove).
+// Exit codes: 0 stopped (signal, --duration, --exit-when-gone), 1 no agent seen within --wait,
+// 2 bad arguments or config, 3 failed start (DDS, HTTP port).
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "agent/daemon/config.hpp"
+#include "tools/monitor/fleet_json.hpp"
+#include "tools/monitor/fleet_reader.hpp"
+#include "tools/monitor/http_server.hpp"
+#include "tools/monitor/terminal_view.hpp"
+#include "tools/monitor/web_page.hpp"
+#ifdef SGRAPHS_MONITOR_FOXGLOVE
+#include "tools/foxglove/foxglove_view.hpp"
+#endif
+
+namespace {
+
+constexpr int kExitNoAgent = 1;
+constexpr int kExitBadConfig = 2;
+constexpr int kExitFailedStart = 3;
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop.store(true); }
+
+void installSignalHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+std::string clockText() {
+  const std::time_t now = std::time(nullptr);
+  char text[16];
+  std::strftime(text, sizeof(text), "%H:%M:%S", std::localtime(&now));
+  return text;
+}
+
+struct Options {
+  std::string config_file;
+  std::vector<std::string> sets;
+  std::string frame;
+  double duration_s = -1.0, exit_when_gone_s = -1.0, wait_s = -1.0, log_period_s = 5.0;
+  int http_port = -1, foxglove_port = -1;
+  std::string bind = "127.0.0.1";
+  std::string fleet_json;
+};
+
+// What one refresh shows, taken under the model's lock.
+struct Snapshot {
+  std::string reference, table, log_lines, fleet_json, scene_json;
+  std::vector<sgraphs::viz::Scene> scenes;  // merged first, then one per agent
+  std::size_t agents = 0, alive = 0;
+};
+
+Snapshot snapshot(sgraphs::monitor::SharedFleet& fleet, const Options& options, int domain, double now_s,
+                  bool scenes) {
+  namespace m = sgraphs::monitor;
+  std::lock_guard<std::mutex> lock(fleet.mutex);
+  const m::FleetModel& model = fleet.model;
+  Snapshot s;
+  s.reference = options.frame.empty() ? model.referenceAgent() : options.frame;
+  s.table = m::fleetTable(model, s.reference, domain, now_s);
+  s.log_lines = m::fleetLogLines(model, s.reference, now_s);
+  s.fleet_json = m::fleetJson(model, s.reference, now_s).dump();
+  s.agents = model.agents().size();
+  s.alive = model.aliveCount(now_s);
+  if (scenes) {
+    s.scenes.push_back(model.mergedScene(s.reference, now_s));
+    for (const auto& [name, view] : model.agents()) s.scenes.push_back(model.agentScene(name, now_s));
+    s.scene_json = m::sceneJson(s.scenes.front()).dump();
+  }
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sgraphs-monitor: watch a Multi S-Graphs fleet live (read-only; writes nothing on DDS)"};
+  Options o;
+  app.add_option("--config,-c", o.config_file, "YAML config file (its dds.* and security.* keys are used)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--set,-s", o.sets, "Override one dds.* or security.* key: --set dds.domain_id=7 (repeatable)");
+  app.add_option("--frame", o.frame, "Reference agent of the merged map (default: the agent linked to most others)");
+  app.add_option("--duration", o.duration_s, "Stop after this many seconds");
+  app.add_option("--exit-when-gone", o.exit_when_gone_s,
+                 "Once agents were seen, exit 0 when none has been alive for this many seconds");
+  app.add_option("--wait", o.wait_s, "Exit 1 if no agent is seen within this many seconds");
+  app.add_option("--log-period", o.log_period_s, "Seconds between log lines when stdout is not a terminal")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--http", o.http_port, "Serve the live page and JSON on this TCP port (0 = any free)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--bind", o.bind, "Address the HTTP server binds (IPv4)");
+  app.add_option("--foxglove", o.foxglove_port, "Serve the scenes to Foxglove on this port")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--fleet-json", o.fleet_json, "Write the peer table (as /fleet.json) to this file each refresh and at exit");
+  app.footer("Exit codes: 0 stopped, 1 no agent seen within --wait, 2 bad arguments or config, 3 failed start.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return e.get_exit_code() == 0 ? 0 : (code == 0 ? 0 : kExitBadConfig);
+  }
+  for (const std::string& set : o.sets) {
+    const std::string key = set.substr(0, set.find('='));
+    if (key.rfind("dds.", 0) != 0 && key.rfind("security.", 0) != 0) {
+      std::cerr << "sgraphs-monitor: bad config: --set " << key << ": only dds.* and security.* keys apply to the monitor\n";
+      return kExitBadConfig;
+    }
+  }
+  auto loaded = sgraphs::agent::loadConfig(o.config_file, o.sets);
+  if (!loaded.config) {
+    std::cerr << "sgraphs-monitor: bad config: " << loaded.error << '\n';
+    return kExitBadConfig;
+  }
+  const auto& config = *loaded.config;
+#ifndef SGRAPHS_MONITOR_FOXGLOVE
+  if (o.foxglove_port >= 0) {
+    std::cerr << "sgraphs-monitor: --foxglove: not built (this build has no tools/foxglove)\n";
+    return kExitBadConfig;
+  }
+#endif
+  installSignalHandlers();
+  const int domain = config.dds.domain_id;
+  const double stale_after_s = std::max(3.0, 1.5 * config.dds.liveliness_lease_s);
+  sgraphs::monitor::SharedFleet fleet(stale_after_s);
+  std::unique_ptr<sgraphs::monitor::FleetReader> reader;
+  std::unique_ptr<sgraphs::monitor::HttpServer> http;
+  try {
+    reader = std::make_unique<sgraphs::monitor::FleetReader>(config.dds, config.security, config.limits,
+                                                             "monitor", fleet);
+    if (o.http_port >= 0) {
+      http = std::make_unique<sgraphs::monitor::HttpServer>(o.bind, o.http_port);
+      http->set("/", "text/html; charset=utf-8", sgraphs::monitor::webPage());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "sgraphs-monitor: cannot start: " << e.what() << '\n';
+    return kExitFailedStart;
+  }
+#ifdef SGRAPHS_MONITOR_FOXGLOVE
+  std::unique_ptr<sgraphs::foxglove::FoxgloveView> foxglove;
+  if (o.foxglove_port >= 0) {
+    try {
+      foxglove = std::make_unique<sgraphs::foxglove::FoxgloveView>(
+          sgraphs::foxglove::ViewOptions{o.bind, o.foxglove_port, "sgraphs-monitor"});
+    } catch (const std::exception& e) {
+      std::cerr << "sgraphs-monitor: cannot start: foxglove: " << e.what() << '\n';
+      return kExitFailedStart;
+    }
+  }
+#endif
+  const bool tty = isatty(STDOUT_FILENO) == 1;
+  std::cerr << "sgraphs-monitor: reading domain " << domain << " as participant " << reader->guidPrefix();
+  if (http) std::cerr << "; page on http://" << o.bind << ":" << http->port() << "/";
+  std::cerr << std::endl;
+
+  const bool want_scenes = http != nullptr || o.foxglove_port >= 0;
+  double next_refresh_s = 0.0, next_log_s = 0.0, none_alive_since_s = -1.0;
+  bool seen = false;
+  int exit_code = 0;
+  std::string farewell;
+  while (!g_stop.load()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const double now_s = reader->now();
+    if (now_s < next_refresh_s) continue;
+    next_refresh_s = now_s + 1.0;
+    const Snapshot s = snapshot(fleet, o, domain, now_s, want_scenes);
+    if (http) {
+      http->set("/fleet.json", "application/json", s.fleet_json);
+      http->set("/scene.json", "application/json", s.scene_json);
+    }
+#ifdef SGRAPHS_MONITOR_FOXGLOVE
+    if (foxglove) foxglove->update(s.scenes);
+#endif
+    if (!o.fleet_json.empty()) std::ofstream(o.fleet_json) << s.fleet_json << '\n';
+    if (tty) {
+      std::cout << "\x1b[H\x1b[2J" << s.table << std::flush;
+    } else if (now_s >= next_log_s && s.agents > 0) {
+      next_log_s = now_s + o.log_period_s;
+      std::istringstream lines(s.log_lines);
+      for (std::string line; std::getline(lines, line);) std::cout << '[' << clockText() << "] " << line << '\n';
+      std::cout << std::flush;
+    }
+    seen = seen || s.agents > 0;
+    none_alive_since_s = (seen && s.alive == 0) ? (none_alive_since_s < 0 ? now_s : none_alive_since_s) : -1.0;
+    if (o.exit_when_gone_s >= 0 && none_alive_since_s >= 0 && now_s - none_alive_since_s >= o.exit_when_gone_s) {
+      farewell = "all agents gone (none alive for " + std::to_string(static_cast<int>(now_s - none_alive_since_s)) + " s)";
+      break;
+    }
+    if (o.wait_s >= 0 && !seen && now_s >= o.wait_s) {
+      farewell = "no agent seen on domain " + std::to_string(domain) + " in " + std::to_string(static_cast<int>(o.wait_s)) + " s";
+      exit_code = kExitNoAgent;
+      break;
+    }
+    if (o.duration_s >= 0 && now_s >= o.duration_s) break;
+  }
+  // The last picture, in the log's form, then the reason for stopping.
+  const Snapshot last = snapshot(fleet, o, domain, reader->now(), false);
+  if (!o.fleet_json.empty()) std::ofstream(o.fleet_json) << last.fleet_json << '\n';
+  if (!tty) {
+    std::istringstream lines(last.log_lines);
+    for (std::string line; std::getline(lines, line);) std::cout << '[' << clockText() << "] final " << line << '\n';
+  }
+  if (!farewell.empty()) std::cout << "sgraphs-monitor: " << farewell << '\n';
+  std::cout << std::flush;
+  http.reset();
+  reader.reset();
+  return exit_code;
+}
