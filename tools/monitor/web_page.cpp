@@ -6,9 +6,9 @@ const std::string& webPage() {
   static const std::string page = R"html(<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>sgraphs-monitor</title>
 <style>
-body { margin: 0; font: 13px sans-serif; background: #ffffff; color: #222; }
+body { margin: 0; font: 12px sans-serif; background: #ffffff; color: #222; overflow: hidden; }
 #map { position: absolute; left: 0; top: 0; width: 800px; height: 600px; background: #ffffff; }
-#side { position: absolute; left: 815px; top: 4px; right: 4px; }
+#side { position: absolute; left: 815px; top: 4px; right: 4px; overflow: hidden; white-space: nowrap; }
 table { border-collapse: collapse; }
 td, th { padding: 2px 6px; border-bottom: 1px solid #ddd; text-align: right; }
 td:first-child, th:first-child { text-align: left; }

@@ -1,0 +1,278 @@
+// sgraphs-monitor against real agents on loopback: the 2-robot construction_site run (rate 4,
+// shared clock) watched by the monitor with its web page on. Checked against the agents' own
+// outputs: both agents reported, their room counts equal to map.json's own rooms, the alignment
+// a <-> b as the agents published it, the exit once they are gone; the page's pixels inside
+// ground-truth rooms (world.yaml, moved into a's map frame by a's start pose) in the colour of
+// the agent that mapped them; and that the monitor never wrote: no user DataWriter in discovery,
+// no RTPS DATA from a user writer of its participant in a tshark capture. DDS domain 122.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "common/viz/scene.hpp"
+#include "test/monitor/monitor_support.hpp"
+#include "test/support/agent_process.hpp"
+#include "tools/launch/fleet.hpp"
+
+namespace sgraphs::test {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using Json = nlohmann::json;
+
+constexpr int kDomain = 122;
+constexpr int kWidth = 800, kHeight = 600;  // the page's map viewport (tools/monitor/web_page.hpp)
+
+Json readJson(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) return Json::object();
+  Json j = Json::parse(in, nullptr, false);
+  return j.is_discarded() ? Json::object() : j;
+}
+
+std::string run(const std::string& command) {
+  std::string output;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[4096];
+    while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
+    pclose(pipe);
+  }
+  return output;
+}
+
+struct Rgb {
+  int r = 0, g = 0, b = 0;
+};
+Rgb hexColour(const std::string& hex) {
+  return {std::stoi(hex.substr(1, 2), nullptr, 16), std::stoi(hex.substr(3, 2), nullptr, 16),
+          std::stoi(hex.substr(5, 2), nullptr, 16)};
+}
+bool same(const Rgb& a, const Rgb& b) {
+  return std::abs(a.r - b.r) <= 3 && std::abs(a.g - b.g) <= 3 && std::abs(a.b - b.b) <= 3;
+}
+std::string text(const Rgb& c) {
+  return std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b);
+}
+
+// The pixels of `png` at `points` (test/monitor/png_pixels.py).
+std::vector<Rgb> pixels(const fs::path& png, const std::vector<Eigen::Vector2i>& points) {
+  std::string command = std::string("python3 ") + SGRAPHS_SOURCE_DIR + "/test/monitor/png_pixels.py " + png.string();
+  for (const auto& p : points) command += " " + std::to_string(p.x()) + "," + std::to_string(p.y());
+  std::istringstream out(run(command + " 2>&1"));
+  std::string word;
+  std::vector<Rgb> colours;
+  out >> word;  // "size"
+  int w = 0, h = 0;
+  out >> w >> h;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    int x = 0, y = 0;
+    Rgb c;
+    if (!(out >> x >> y >> c.r >> c.g >> c.b)) break;
+    colours.push_back(c);
+  }
+  return colours;
+}
+
+Eigen::Isometry3d isometry(const YAML::Node& v) {  // [x, y, z, qx, qy, qz, qw]
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(v[6].as<double>(), v[3].as<double>(), v[4].as<double>(), v[5].as<double>())
+                   .normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(v[0].as<double>(), v[1].as<double>(), v[2].as<double>());
+  return T;
+}
+
+// A ground-truth room in the reference agent's map frame, with the agents that visit it.
+struct TruthRoom {
+  std::string name;
+  Eigen::Vector2d centre;
+  Eigen::Vector2d half;  // half extents along the world axes (the map axes turn with T)
+  std::set<std::string> visited_by;
+};
+
+int ownRooms(const Json& map) {
+  int n = 0;
+  for (const auto& r : map["rooms"]) n += r["source_agent"] == map["agent"] ? 1 : 0;
+  return n;
+}
+
+TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
+  ASSERT_TRUE(fs::exists("/usr/bin/tshark")) << "tshark is missing (scripts/setup installs it)";
+  ASSERT_FALSE(run("command -v chromium").empty()) << "chromium is missing (scripts/setup installs it)";
+  const int domain = testDomain(kDomain);
+  const fs::path dir = testDir("monitor");
+  const std::string bin = SGRAPHS_BIN_DIR;
+  ASSERT_EQ(std::system((bin + "/sgraphs-sim export --scenario construction_site --seed 1 --no-scans --out " +
+                         (dir / "world").string() + " > /dev/null").c_str()), 0);
+  const YAML::Node world = YAML::LoadFile((dir / "world" / "world.yaml").string());
+
+  // Everything over UDP on lo (no shared memory), so that the capture sees it all.
+  const int first_port = 7400 + 250 * domain;
+  ChildProcess tshark({"tshark", "-q", "-i", "lo", "-f",
+                       "udp portrange " + std::to_string(first_port) + "-" + std::to_string(first_port + 249),
+                       "-w", (dir / "rtps.pcap").string()},
+                      dir / "tshark.log", dir / "tshark.log");
+  ASSERT_TRUE(eventually(15s, [&] { return fileText(dir / "tshark.log").find("Capturing on") != std::string::npos; }));
+  DiscoveryWatcher watcher(domain);
+  ASSERT_TRUE(watcher.started());
+
+  ChildProcess monitor({bin + "/sgraphs-monitor", "--set", "dds.domain_id=" + std::to_string(domain), "--set",
+                        "dds.shared_memory=false", "--http", "0", "--exit-when-gone", "25", "--wait", "90",
+                        "--log-period", "2", "--fleet-json", (dir / "fleet.json").string()},
+                       dir / "monitor.out", dir / "monitor.err");
+  std::smatch match;
+  std::string err;
+  const std::regex started("participant ([0-9a-f]{24}); page on http://127\\.0\\.0\\.1:([0-9]+)/");
+  ASSERT_TRUE(eventually(15s, [&] {
+    err = fileText(dir / "monitor.err");
+    return std::regex_search(err, match, started);
+  })) << err;
+  const std::string prefix = match[1], port = match[2];
+
+  launch::FleetConfig config;
+  config.agent_binary = bin + "/sgraphs-agent";
+  config.out = dir / "run";
+  config.domain_id = domain;
+  config.replay.scenario = "construction_site";
+  config.replay.seed = 1;
+  config.replay.rate = 4.0;
+  config.sets = {"dds.shared_memory=false"};
+  launch::Fleet fleet(config, {"a", "b"});
+  std::string error;
+  ASSERT_TRUE(fleet.start(error)) << error;
+  for (const auto& [name, code] : fleet.wait(6min)) ASSERT_EQ(code, 0) << name << " (see its agent.log)";
+
+  // The agents are gone; the monitor still holds their maps (--exit-when-gone 25): the page now.
+  const Json maps[] = {readJson(dir / "run" / "a" / "map.json"), readJson(dir / "run" / "b" / "map.json")};
+  const Eigen::Isometry3d T_world_a = isometry(world["robots"][0]["T_world_odom"]);
+  ASSERT_EQ(world["robots"][0]["name"].as<std::string>(), "a");
+  std::vector<TruthRoom> rooms;
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (const auto& r : world["rooms"]) {
+    TruthRoom room;
+    room.name = r["name"].as<std::string>();
+    const Eigen::Vector3d c(r["centre"][0].as<double>(), r["centre"][1].as<double>(), 0.0);
+    room.centre = (T_world_a.inverse() * c).head<2>();
+    // a's map axes are the world's turned by -90 deg: the extents swap.
+    room.half = 0.5 * Eigen::Vector2d(r["size"][1].as<double>(), r["size"][0].as<double>());
+    for (const auto& robot : world["robots"])
+      for (const auto& v : robot["rooms_visited"])
+        if (v.as<std::string>() == room.name) room.visited_by.insert(robot["name"].as<std::string>());
+    lo = lo.cwiseMin(room.centre - room.half);
+    hi = hi.cwiseMax(room.centre + room.half);
+    if (r["kind"].as<std::string>() == "room") rooms.push_back(room);
+  }
+  ASSERT_NEAR(std::abs(T_world_a.rotation()(1, 0)), 1.0, 1e-6) << "a's start pose is no longer a quarter turn";
+  lo -= Eigen::Vector2d(1.5, 1.5);
+  hi += Eigen::Vector2d(1.5, 1.5);
+  char bbox[128];
+  std::snprintf(bbox, sizeof(bbox), "%.3f,%.3f,%.3f,%.3f", lo.x(), lo.y(), hi.x(), hi.y());
+  const fs::path png = dir / "page.png";
+  const std::string url = "http://127.0.0.1:" + port + "/?bbox=" + bbox;
+  run("timeout 120 chromium --headless=new --no-sandbox --disable-gpu --hide-scrollbars --window-size=1200,600 "
+      "--virtual-time-budget=5000 --screenshot=" + png.string() + " '" + url + "' > " + (dir / "chromium.log").string() + " 2>&1");
+  ASSERT_TRUE(fs::exists(png)) << "no screenshot; see " << dir / "chromium.log";
+
+  // The monitor sees both go and ends by itself.
+  EXPECT_EQ(monitor.wait(60s), 0) << fileText(dir / "monitor.err");
+  const std::string out = fileText(dir / "monitor.out");
+  EXPECT_NE(out.find("all agents gone"), std::string::npos) << out;
+  EXPECT_NE(out.find("agent=a state=mapping alive=yes"), std::string::npos) << "no live log line of a";
+  EXPECT_NE(out.find("linked=b chain=-"), std::string::npos) << "a not shown linked to b";
+  tshark.stop(SIGINT);
+
+  // What it reported against what the agents wrote.
+  const Json fleet_json = readJson(dir / "fleet.json");
+  ASSERT_EQ(fleet_json["agents"].size(), 2u) << fleet_json.dump(1);
+  EXPECT_EQ(fleet_json["reference"], "a");  // both linked once: the smaller name
+  EXPECT_EQ(fleet_json["alive"], 0);
+  EXPECT_TRUE(fleet_json["rejected"].empty()) << fleet_json["rejected"];
+  for (int i = 0; i < 2; ++i) {
+    const Json& agent = fleet_json["agents"][i];
+    const std::string name = agent["name"], peer = name == "a" ? "b" : "a";
+    SCOPED_TRACE(name);
+    ASSERT_GT(ownRooms(maps[i]), 0);
+    EXPECT_EQ(agent["rooms_seen"].get<int>(), ownRooms(maps[i])) << "room vertices read vs own rooms of map.json";
+    EXPECT_EQ(agent["rooms"].get<int>(), ownRooms(maps[i])) << "the status' room count";
+    EXPECT_EQ(agent["linked"], Json::array({peer}));
+    ASSERT_EQ(agent["alignments"].size(), 1u);
+    const Json& seen = agent["alignments"][0];
+    const Json own = readJson(dir / "run" / name / "alignments.json")[peer]["own_estimate"];
+    ASSERT_TRUE(own.contains("T_self_peer")) << name << " has no estimate of " << peer;
+    EXPECT_EQ(seen["peer"], peer);
+    EXPECT_FALSE(seen["withdrawn"].get<bool>());
+    EXPECT_EQ(seen["revision"], own["revision"]);
+    for (const char* axis : {"x", "y", "z"})
+      EXPECT_NEAR(seen["T_self_peer"][axis].get<double>(), own["T_self_peer"][axis].get<double>(), 1e-6) << axis;
+    EXPECT_GT(agent["topics"]["sgraphs/status"]["samples"].get<int>(), 10);
+    EXPECT_GT(agent["topics"]["sgraphs/room_vertices"]["bytes"].get<int>(), 0);
+  }
+  ASSERT_EQ(fleet_json["chains"].size(), 1u);
+  EXPECT_EQ(fleet_json["chains"][0]["to"], "b");
+  EXPECT_TRUE(fleet_json["chains"][0]["via"].empty());
+
+  // The page: rooms in the colour of the agent that mapped them (both mapped "central": the
+  // later name, b, is drawn on top), and the background outside every room.
+  const double s = std::min(kWidth / (hi.x() - lo.x()), kHeight / (hi.y() - lo.y()));
+  const double ox = (kWidth - s * (hi.x() - lo.x())) / 2, oy = (kHeight - s * (hi.y() - lo.y())) / 2;
+  const auto pixel = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector2i(static_cast<int>(ox + s * (p.x() - lo.x())), static_cast<int>(oy + s * (hi.y() - p.y())));
+  };
+  std::vector<Eigen::Vector2i> points;
+  std::vector<std::string> expected;  // an agent's name, or "" for the background
+  for (const auto& room : rooms) {
+    const std::string owner = *room.visited_by.rbegin();
+    for (const Eigen::Vector2d& f : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.4, 0.4), Eigen::Vector2d(-0.4, 0.4),
+                                     Eigen::Vector2d(0.4, -0.4), Eigen::Vector2d(-0.4, -0.4)}) {
+      points.push_back(pixel(room.centre + room.half.cwiseProduct(f)));
+      expected.push_back(owner);
+    }
+  }
+  points.push_back(pixel(lo + Eigen::Vector2d(0.5, 0.5)));  // a margin corner, outside every room
+  expected.push_back("");
+  const auto colours = pixels(png, points);
+  ASSERT_EQ(colours.size(), points.size());
+  std::set<std::string> agents_found;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Rgb want = expected[i].empty() ? Rgb{255, 255, 255} : hexColour(viz::agentColourHex(expected[i]));
+    const std::string what = expected[i].empty() ? "background" : rooms[i / 5].name + " (" + expected[i] + ")";
+    EXPECT_TRUE(same(colours[i], want)) << what << " at pixel " << points[i].transpose() << ": "
+                                        << text(colours[i]) << ", expected " << text(want);
+    if (!expected[i].empty() && same(colours[i], want)) agents_found.insert(expected[i]);
+  }
+  EXPECT_EQ(agents_found, (std::set<std::string>{"a", "b"}));
+
+  // Read-only on the wire: its readers were announced, no writer; no user DATA in the capture.
+  const std::set<std::string> topics{"sgraphs/status", "sgraphs/room_descriptors", "sgraphs/room_vertices",
+                                     "sgraphs/plane_vertices", "sgraphs/geometry_requests",
+                                     "sgraphs/room_geometry", "sgraphs/alignments"};
+  EXPECT_EQ(watcher.readersOf(prefix), topics);
+  EXPECT_TRUE(watcher.writersOf(prefix).empty());
+  const auto writes = [&](const std::string& participant) {
+    const std::string counts = run("python3 " + std::string(SGRAPHS_SOURCE_DIR) + "/test/monitor/rtps_writes.py " +
+                                   (dir / "rtps.pcap").string() + " " + participant + " 2>&1");
+    std::cout << participant << " in the capture: " << counts;
+    std::array<int, 3> n{-1, -1, -1};  // datagrams, builtin DATA, user DATA
+    EXPECT_EQ(std::sscanf(counts.c_str(), "datagrams %d builtin_data %d user_data %d", &n[0], &n[1], &n[2]), 3)
+        << counts;
+    return n;
+  };
+  const auto of_monitor = writes(prefix);
+  EXPECT_GT(of_monitor[1], 0) << "the capture shows no discovery DATA of the monitor: wrong prefix?";
+  EXPECT_EQ(of_monitor[2], 0) << "the monitor wrote user samples";
+  // The same count finds the agents' samples: the check can see user DATA when there is some.
+  const auto agents = watcher.writersOfTopic("sgraphs/status");
+  ASSERT_EQ(agents.size(), 2u);
+  for (const auto& agent : agents) EXPECT_GT(writes(agent)[2], 100) << "agent " << agent;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sgraphs::test
