@@ -53,6 +53,7 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   bool started() const { return pid_ > 0 || exit_code_ != kNotEnded; }
+  pid_t pid() const { return pid_; }
   // The exit code once ended (-1 after a signal), or kNotEnded while it runs past `timeout`.
   int wait(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;

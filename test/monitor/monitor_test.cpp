@@ -2,9 +2,9 @@
 // shared clock) watched by the monitor with its web page on. Checked against the agents' own
 // outputs: both agents reported, their room counts equal to map.json's own rooms, the alignment
 // a <-> b as the agents published it, the exit once they are gone; the page's pixels inside
-// ground-truth rooms (world.yaml, moved into a's map frame by a's start pose) in the colour of
-// the agent that mapped them; and that the monitor never wrote: no user DataWriter in discovery,
-// no RTPS DATA from a user writer of its participant in a tshark capture. DDS domain 122.
+// ground-truth rooms (world.yaml, moved into a's map frame by a's start pose) in the tint of
+// the agent that mapped them; and that the monitor never wrote: no user DataWriter in
+// discovery, no RTPS DATA from a user writer of its participant in a tshark capture. Domain 122.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -55,6 +55,8 @@ Rgb hexColour(const std::string& hex) {
   return {std::stoi(hex.substr(1, 2), nullptr, 16), std::stoi(hex.substr(3, 2), nullptr, 16),
           std::stoi(hex.substr(5, 2), nullptr, 16)};
 }
+// A room's fill on the page: the colour halfway to white, rounded half up.
+Rgb tint(const Rgb& c) { return {(c.r + 256) / 2, (c.g + 256) / 2, (c.b + 256) / 2}; }
 bool same(const Rgb& a, const Rgb& b) {
   return std::abs(a.r - b.r) <= 3 && std::abs(a.g - b.g) <= 3 && std::abs(a.b - b.b) <= 3;
 }
@@ -176,7 +178,7 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   std::snprintf(bbox, sizeof(bbox), "%.3f,%.3f,%.3f,%.3f", lo.x(), lo.y(), hi.x(), hi.y());
   const fs::path png = dir / "page.png";
   const std::string url = "http://127.0.0.1:" + port + "/?bbox=" + bbox;
-  run("timeout 120 chromium --headless=new --no-sandbox --disable-gpu --hide-scrollbars --window-size=1200,600 "
+  run("timeout 120 chromium --headless=new --no-sandbox --disable-gpu --hide-scrollbars --window-size=1280,600 "
       "--virtual-time-budget=5000 --screenshot=" + png.string() + " '" + url + "' > " + (dir / "chromium.log").string() + " 2>&1");
   ASSERT_TRUE(fs::exists(png)) << "no screenshot; see " << dir / "chromium.log";
 
@@ -241,7 +243,7 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   ASSERT_EQ(colours.size(), points.size());
   std::set<std::string> agents_found;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const Rgb want = expected[i].empty() ? Rgb{255, 255, 255} : hexColour(viz::agentColourHex(expected[i]));
+    const Rgb want = expected[i].empty() ? Rgb{255, 255, 255} : tint(hexColour(viz::agentColourHex(expected[i])));
     const std::string what = expected[i].empty() ? "background" : rooms[i / 5].name + " (" + expected[i] + ")";
     EXPECT_TRUE(same(colours[i], want)) << what << " at pixel " << points[i].transpose() << ": "
                                         << text(colours[i]) << ", expected " << text(want);

@@ -10,7 +10,7 @@ body { margin: 0; font: 12px sans-serif; background: #ffffff; color: #222; overf
 #map { position: absolute; left: 0; top: 0; width: 800px; height: 600px; background: #ffffff; }
 #side { position: absolute; left: 815px; top: 4px; right: 4px; overflow: hidden; white-space: nowrap; }
 table { border-collapse: collapse; }
-td, th { padding: 2px 6px; border-bottom: 1px solid #ddd; text-align: right; }
+td, th { padding: 2px 4px; border-bottom: 1px solid #ddd; text-align: right; }
 td:first-child, th:first-child { text-align: left; }
 .swatch { display: inline-block; width: 10px; height: 10px; margin-right: 4px; }
 .dead { color: #999; }
@@ -47,6 +47,13 @@ function windowOf(scene) {
   return [Math.min(...xs) - 1, Math.min(...ys) - 1, Math.max(...xs) + 1, Math.max(...ys) + 1];
 }
 
+// A room's fill: its agent's colour halfway to white (opaque, so overlaps never blend), so that
+// the walls on top, in the full colour, stay visible.
+function tint(hex) {
+  const half = i => Math.round((parseInt(hex.substr(i, 2), 16) + 255) / 2).toString(16).padStart(2, "0");
+  return "#" + half(1) + half(3) + half(5);
+}
+
 function element(name, attributes) {
   const e = document.createElementNS(NS, name);
   for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, v);
@@ -63,7 +70,7 @@ function drawScene(scene) {
   const rooms = scene.rooms.slice().sort((a, b) => a.agent < b.agent ? -1 : a.agent > b.agent ? 1 : a.id - b.id);
   for (const r of rooms) {
     const points = roomCorners(r).map(([x, y]) => px(x).toFixed(2) + "," + py(y).toFixed(2)).join(" ");
-    svg.appendChild(element("polygon", {points: points, fill: r.colour, stroke: "none"}));
+    svg.appendChild(element("polygon", {points: points, fill: tint(r.colour), stroke: "none"}));
   }
   for (const w of scene.walls) {
     svg.appendChild(element("line", {x1: px(w.a[0]), y1: py(w.a[1]), x2: px(w.b[0]), y2: py(w.b[1]),

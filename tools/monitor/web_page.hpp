@@ -7,8 +7,8 @@
 // s = min(800 / (xmax - xmin), 600 / (ymax - ymin)) and centred, so a point (x, y) lands on
 // pixel (ox + s (x - xmin), oy + s (ymax - y)) with ox = (800 - s (xmax - xmin)) / 2 and
 // oy = (600 - s (ymax - ymin)) / 2. Background white; rooms filled opaque in their agent's
-// colour, in the order (agent name, room id), so a later name covers an earlier one; walls on
-// top as 2-pixel lines in their agent's colour.
+// colour halfway to white (each channel round((c + 255) / 2)), in the order (agent name, room
+// id), so a later name covers an earlier one; walls on top as 2-pixel lines in the full colour.
 #pragma once
 
 #include <string>

@@ -1,0 +1,116 @@
+// sgraphs-monitor's command line and lifecycle: bad arguments and keys end with exit 2 naming
+// them, --wait ends with exit 1 naming the domain, a signal ends it within a second, and with
+// DDS Security it reads secured agents as scripts/make_pki's read-only "monitor" (and sees
+// nothing without the fleet's files). Synthetic agents (no input). DDS domains 123-125.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test/monitor/monitor_support.hpp"
+#include "test/support/agent_process.hpp"
+
+namespace sgraphs::test {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+const std::string kMonitor = std::string(SGRAPHS_BIN_DIR) + "/sgraphs-monitor";
+
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+
+Outcome runMonitor(const fs::path& dir, std::vector<std::string> args, std::chrono::seconds timeout = 30s) {
+  args.insert(args.begin(), kMonitor);
+  ChildProcess monitor(args, dir / "out.txt", dir / "err.txt");
+  const int code = monitor.wait(timeout);
+  return {code, fileText(dir / "out.txt"), fileText(dir / "err.txt")};
+}
+
+TEST(MonitorCli, BadArgumentsAndKeysExit2NamingThem) {
+  const fs::path dir = testDir("monitor-cli");
+  auto r = runMonitor(dir, {"--set", "input.rate=3"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("input.rate"), std::string::npos) << r.err;
+  r = runMonitor(dir, {"--set", "dds.domain_id=400"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("dds.domain_id"), std::string::npos) << r.err;
+  r = runMonitor(dir, {"--set", "dds.no_such_key=1"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("dds.no_such_key"), std::string::npos) << r.err;
+  r = runMonitor(dir, {"--http", "70000"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--http"), std::string::npos) << r.err;
+  r = runMonitor(dir, {"--config", (dir / "missing.yaml").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("missing.yaml"), std::string::npos) << r.err;
+  r = runMonitor(dir, {"--help"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("--exit-when-gone"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(MonitorCli, WaitEndsWithExit1WhenNoAgentAppears) {
+  const fs::path dir = testDir("monitor-wait");
+  const int domain = testDomain(123);
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = runMonitor(dir, {"--set", "dds.domain_id=" + std::to_string(domain), "--wait", "2"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("no agent seen on domain " + std::to_string(domain) + " in 2 s"), std::string::npos) << r.out;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 15s);
+  fs::remove_all(dir);
+}
+
+TEST(MonitorCli, SignalEndsItWithinASecond) {
+  const fs::path dir = testDir("monitor-signal");
+  for (const int signal : {SIGINT, SIGTERM}) {
+    ChildProcess monitor({kMonitor, "--set", "dds.domain_id=" + std::to_string(testDomain(124)), "--http", "0"},
+                         dir / "out.txt", dir / "err.txt");
+    ASSERT_TRUE(eventually(15s, [&] { return fileText(dir / "err.txt").find("page on") != std::string::npos; }));
+    const auto sent = std::chrono::steady_clock::now();
+    ::kill(monitor.pid(), signal);
+    EXPECT_EQ(monitor.wait(10s), 0) << "signal " << signal;
+    const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    std::cout << "signal " << signal << ": ended after " << took_s << " s\n";
+    EXPECT_LT(took_s, 1.0) << "signal " << signal;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(MonitorCli, ReadsASecuredFleetAsTheReadOnlyIdentity) {
+  const fs::path dir = testDir("monitor-secured");
+  const int domain = testDomain(125);
+  const fs::path pki = dir / "pki";
+  ASSERT_EQ(std::system((std::string(SGRAPHS_SOURCE_DIR) + "/scripts/make_pki " + pki.string() +
+                         " --agents a,b > " + (dir / "pki.log").string() + " 2>&1").c_str()), 0);
+  const std::vector<std::string> secured{"security.enabled=true", "security.dir=" + pki.string()};
+  std::vector<std::string> sets{"synthetic.rooms=3", "synthetic.planes=4"};
+  sets.insert(sets.end(), secured.begin(), secured.end());
+  AgentProcess a("a", dir, 125, sets), b("b", dir, 125, sets);
+  // Without the fleet's files the monitor sees nobody.
+  const auto plain = runMonitor(dir, {"--set", "dds.domain_id=" + std::to_string(domain), "--wait", "4"});
+  EXPECT_EQ(plain.code, 1) << plain.out << plain.err;
+  // With them, both agents and their rooms.
+  const fs::path fleet = dir / "fleet.json";
+  const auto r = runMonitor(dir, {"--set", "dds.domain_id=" + std::to_string(domain), "--set", secured[0], "--set",
+                                  secured[1], "--duration", "8", "--fleet-json", fleet.string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::ifstream in(fleet);
+  const auto json = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_TRUE(json.contains("agents")) << r.out << r.err;
+  ASSERT_EQ(json["agents"].size(), 2u) << json.dump(1);
+  for (const auto& agent : json["agents"]) {
+    EXPECT_EQ(agent["rooms_seen"], 3) << agent["name"];
+    EXPECT_EQ(agent["planes_seen"], 4) << agent["name"];
+    EXPECT_TRUE(agent["alive"].get<bool>()) << agent["name"];
+  }
+  EXPECT_TRUE(json["rejected"].empty()) << json["rejected"];
+  EXPECT_EQ(a.stop(), 0);
+  EXPECT_EQ(b.stop(), 0);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sgraphs::test
