@@ -12,9 +12,10 @@ if(TARGET sgraphs-monitor AND TARGET sgraphs-agent AND TARGET sgraphs-sim)
                    LABELS integration)
   target_include_directories(monitor_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(monitor_integration_tests sgraphs-monitor sgraphs-agent sgraphs-sim)
-  # The command line, signals and DDS Security (synthetic agents, a few seconds each).
+  # The command line, signals, DDS Security and rejected samples (synthetic agents, seconds each).
   sgraphs_add_test(monitor_cli_tests SOURCES monitor_cli_test.cpp
-                   LIBS sgraphs_launch fastrtps nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
+                   LIBS sgraphs_agent_daemon sgraphs_launch nlohmann_json::nlohmann_json Threads::Threads
+                   LABELS integration)
   target_include_directories(monitor_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(monitor_cli_tests sgraphs-monitor sgraphs-agent)
 endif()

@@ -1,11 +1,16 @@
 // sgraphs-monitor's command line and lifecycle: bad arguments and keys end with exit 2 naming
 // them, --wait ends with exit 1 naming the domain, a signal ends it within a second, and with
 // DDS Security it reads secured agents as scripts/make_pki's read-only "monitor" (and sees
-// nothing without the fleet's files). Synthetic agents (no input). DDS domains 123-125.
+// nothing without the fleet's files); bad samples are dropped and counted per reason. Synthetic
+// agents (no input). DDS domains 123-126.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 
+#include "agent/daemon/synthetic.hpp"
+#include "agent/daemon/transport.hpp"
+#include "common/dds/endpoint.hpp"
 #include "test/monitor/monitor_support.hpp"
 #include "test/support/agent_process.hpp"
 
@@ -109,6 +114,45 @@ TEST(MonitorCli, ReadsASecuredFleetAsTheReadOnlyIdentity) {
   EXPECT_TRUE(json["rejected"].empty()) << json["rejected"];
   EXPECT_EQ(a.stop(), 0);
   EXPECT_EQ(b.stop(), 0);
+  fs::remove_all(dir);
+}
+
+// A writer in agent x's partition: a good room of x, one with a NaN centre, one that claims y.
+TEST(MonitorCli, DropsBadSamplesAndCountsThemPerReason) {
+  const fs::path dir = testDir("monitor-rejects");
+  const int domain = testDomain(126);
+  const fs::path fleet = dir / "fleet.json";
+  ChildProcess monitor({kMonitor, "--set", "dds.domain_id=" + std::to_string(domain), "--fleet-json", fleet.string()},
+                       dir / "out.txt", dir / "err.txt");
+  dds::DdsConfig config;
+  config.domain_id = domain;
+  dds::TrafficCounters traffic;
+  dds::Participant participant(config, "rogue", "x");
+  dds::Writer<msg::RoomVertex, msg::RoomVertexPubSubType> writer(participant, agent::topics::kRoomVertices,
+                                                                  dds::TopicKind::kState, traffic);
+  msg::RoomVertex bad = agent::synthetic::room("x", 8);
+  auto T = bad.T_map_room();
+  T.x(std::numeric_limits<double>::quiet_NaN());
+  bad.T_map_room(T);
+  nlohmann::json json;
+  const bool counted = eventually(20s, [&] {
+    writer.write(agent::synthetic::room("x", 7));
+    writer.write(bad);
+    writer.write(agent::synthetic::room("y", 1));
+    std::ifstream in(fleet);
+    json = nlohmann::json::parse(in, nullptr, false);
+    return json.contains("rejected") && json["rejected"].value("non_finite", 0) > 0 &&
+           json["rejected"].value("wrong_writer", 0) > 0 && !json["agents"].empty();
+  });
+  EXPECT_TRUE(counted) << json.dump(1);
+  EXPECT_EQ(monitor.stop(SIGINT), 0);
+  std::ifstream in(fleet);
+  json = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_TRUE(json.contains("agents")) << fileText(dir / "err.txt");
+  ASSERT_EQ(json["agents"].size(), 1u) << "only x, with its good room: " << json["agents"].dump(1);
+  EXPECT_EQ(json["agents"][0]["name"], "x");
+  EXPECT_EQ(json["agents"][0]["rooms_seen"], 1);
+  EXPECT_EQ(json["rejected"].size(), 2u) << json["rejected"];
   fs::remove_all(dir);
 }
 
