@@ -1,53 +1,22 @@
-// The ROS recording inputs (agent/input/ros): ROS 2 CDR messages, PointCloud2 layouts and MCAP
-// files. Input: a mode byte (0 a CDR PointCloud2, then decoded to points; 1 a CDR Odometry;
-// 2 an MCAP file of /points and /odom played through RosSource), then the bytes. Bad input is
-// an InputError; anything else (a crash, a sanitizer report, another exception) is a finding.
-#include <unistd.h>
-
-#include <cstddef>
-#include <cstdint>
-#include <cstdio>
+// The ROS 2 recording inputs (agent/input/ros): CDR messages, PointCloud2 layouts and MCAP files
+// played through RosSource. Input and findings: fuzz/ros_input_fuzzing.hpp.
 #include <memory>
-#include <string>
 
 #include "agent/input/ros/cdr.hpp"
-#include "agent/input/ros/input_error.hpp"
 #include "agent/input/ros/mcap_reader.hpp"
-#include "agent/input/ros/point_cloud2.hpp"
-#include "agent/input/ros/ros_source.hpp"
+#include "fuzz/ros_input_fuzzing.hpp"
 
 namespace {
 
-const std::string& scratchPath() {
-  // /dev/shm when there is one: the file is rewritten for every input.
-  static const std::string dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
-  static const std::string path = dir + "/sgraphs_fuzz_ros_recording." + std::to_string(getpid()) + ".mcap";
-  return path;
+std::unique_ptr<sgraphs::input::ros::MessageStream> openMcap(const std::string& path,
+                                                             const sgraphs::input::ros::TopicNames& topics) {
+  return std::make_unique<sgraphs::input::ros::McapReader>(path, topics);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace sgraphs::input;
-  if (size < 1) return 0;
-  const std::uint8_t mode = data[0] % 3;
-  try {
-    if (mode == 0) {
-      const ros::PointCloud2 cloud = ros::decodePointCloud2Cdr(data + 1, size - 1, "fuzz");
-      (void)ros::decodePointCloud2(cloud, "fuzz");
-    } else if (mode == 1) {
-      (void)ros::decodeOdometryCdr(data + 1, size - 1, "fuzz");
-    } else {
-      std::FILE* f = std::fopen(scratchPath().c_str(), "wb");
-      if (f == nullptr) return 0;
-      std::fwrite(data + 1, 1, size - 1, f);
-      std::fclose(f);
-      ros::RosSourceOptions options;
-      options.topics = {"/points", "/odom"};
-      ros::RosSource source(std::make_unique<ros::McapReader>(scratchPath(), options.topics), options);
-      while (const auto frame = source.next()) (void)source.timedScan(*frame);
-    }
-  } catch (const InputError&) {
-  }
-  return 0;
+  using namespace sgraphs::input::ros;
+  static const sgraphs::fuzz::ScratchFile scratch("sgraphs_fuzz_ros_recording", ".mcap");
+  return sgraphs::fuzz::fuzzRosInput(data, size, scratch, {decodePointCloud2Cdr, decodeOdometryCdr, openMcap});
 }
