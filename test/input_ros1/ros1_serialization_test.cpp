@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -144,6 +146,26 @@ TEST(Ros1Serialization, StampOutOfRange) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("stamp"), std::string::npos) << e.what();
+  }
+}
+
+// The pose is checked as in the ROS 2 decoder: a rotation and a finite position.
+TEST(Ros1Serialization, OdometryWithoutARotationOrAFinitePosition) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [pose, complaint] :
+       {std::pair{std::vector<double>{1, 2, 3, 0, 0, 0, 0}, "orientation is not a rotation"},
+        std::pair{std::vector<double>{nan, 2, 3, 0, 0, 0, 1}, "position is not finite"}}) {
+    Bytes b;
+    b.header(1700000001, 0, "odom").str("base_link");
+    for (double v : pose) b.put(v);
+    for (int i = 0; i < 36 + 6 + 36; ++i) b.put(0.0);
+    try {
+      decodeOdometryRos1(b.data.data(), b.data.size(), "bag.bag, topic '/odom'");
+      FAIL() << "no error for " << complaint;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(complaint), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bag.bag"), std::string::npos) << e.what();
+    }
   }
 }
 

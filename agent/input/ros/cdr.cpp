@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "agent/input/ros/input_error.hpp"
+#include "agent/input/ros/message_fields.hpp"
 
 namespace sgraphs::input::ros {
 
@@ -25,7 +26,7 @@ class CdrReader {
   }
 
   template <typename T>
-  T read(const char* what) {
+  T value(const char* what) {
     align(sizeof(T), what);
     need(sizeof(T), what);
     std::uint8_t bytes[sizeof(T)];
@@ -39,8 +40,8 @@ class CdrReader {
     return value;
   }
 
-  std::string readString(const char* what) {
-    const std::uint32_t length = read<std::uint32_t>(what);  // includes the terminating NUL
+  std::string string(const char* what) {
+    const std::uint32_t length = value<std::uint32_t>(what);  // includes the terminating NUL
     need(length, what);
     std::size_t chars = length;
     if (chars > 0 && data_[pos_ + chars - 1] == '\0') --chars;
@@ -50,8 +51,8 @@ class CdrReader {
   }
 
   // A sequence length, checked against the bytes left at `min_element_bytes` each.
-  std::uint32_t readLength(const char* what, std::size_t min_element_bytes) {
-    const std::uint32_t n = read<std::uint32_t>(what);
+  std::uint32_t arrayLength(std::size_t min_element_bytes, const char* what) {
+    const std::uint32_t n = value<std::uint32_t>(what);
     if (static_cast<std::uint64_t>(n) * min_element_bytes > size_ - pos_) {
       fail(std::string(what) + " claims " + std::to_string(n) + " elements, only " +
            std::to_string(size_ - pos_) + " bytes left");
@@ -59,8 +60,8 @@ class CdrReader {
     return n;
   }
 
-  void readBytes(std::vector<std::uint8_t>& out, const char* what) {
-    const std::uint32_t n = readLength(what, 1);
+  void bytes(std::vector<std::uint8_t>& out, const char* what) {
+    const std::uint32_t n = arrayLength(1, what);
     out.assign(data_ + pos_, data_ + pos_ + n);
     pos_ += n;
   }
@@ -73,9 +74,9 @@ class CdrReader {
 
   Header readHeader() {
     Header h;
-    h.stamp.sec = read<std::int32_t>("header.stamp.sec");
-    h.stamp.nanosec = read<std::uint32_t>("header.stamp.nanosec");
-    h.frame_id = readString("header.frame_id");
+    h.stamp.sec = value<std::int32_t>("header.stamp.sec");
+    h.stamp.nanosec = value<std::uint32_t>("header.stamp.nanosec");
+    h.frame_id = string("header.frame_id");
     return h;
   }
 
@@ -112,52 +113,19 @@ class CdrReader {
 }  // namespace
 
 PointCloud2 decodePointCloud2Cdr(const std::uint8_t* data, std::size_t size, const std::string& where) {
-  CdrReader r(data, size, where, kPointCloud2Ros2);
-  PointCloud2 c;
-  c.header = r.readHeader();
-  c.height = r.read<std::uint32_t>("height");
-  c.width = r.read<std::uint32_t>("width");
-  // A PointField takes at least 4 (name length) + 4 + 1 + 4 bytes.
-  const std::uint32_t n_fields = r.readLength("fields", 13);
-  c.fields.resize(n_fields);
-  for (auto& f : c.fields) {
-    f.name = r.readString("fields.name");
-    f.offset = r.read<std::uint32_t>("fields.offset");
-    f.datatype = r.read<std::uint8_t>("fields.datatype");
-    f.count = r.read<std::uint32_t>("fields.count");
-  }
-  c.is_bigendian = r.read<std::uint8_t>("is_bigendian") != 0;
-  c.point_step = r.read<std::uint32_t>("point_step");
-  c.row_step = r.read<std::uint32_t>("row_step");
-  r.readBytes(c.data, "data");
-  c.is_dense = r.read<std::uint8_t>("is_dense") != 0;
-  return c;
+  CdrReader in(data, size, where, kPointCloud2Ros2);
+  PointCloud2 cloud;
+  cloud.header = in.readHeader();
+  readPointCloud2Fields(in, cloud);
+  return cloud;
 }
 
 Odometry decodeOdometryCdr(const std::uint8_t* data, std::size_t size, const std::string& where) {
-  CdrReader r(data, size, where, kOdometryRos2);
-  Odometry o;
-  o.header = r.readHeader();
-  o.child_frame_id = r.readString("child_frame_id");
-  const double px = r.read<double>("pose.position.x");
-  const double py = r.read<double>("pose.position.y");
-  const double pz = r.read<double>("pose.position.z");
-  o.position = {px, py, pz};
-  const double qx = r.read<double>("pose.orientation.x");
-  const double qy = r.read<double>("pose.orientation.y");
-  const double qz = r.read<double>("pose.orientation.z");
-  const double qw = r.read<double>("pose.orientation.w");
-  o.orientation = Eigen::Quaterniond(qw, qx, qy, qz);
-  r.skipDoubles(36, "pose.covariance");
-  r.skipDoubles(6, "twist.twist");
-  r.skipDoubles(36, "twist.covariance");
-  const double norm = o.orientation.norm();
-  if (!(norm > 0.5 && norm < 2.0)) {
-    r.fail("pose.orientation is not a rotation (|q| = " + std::to_string(norm) + ")");
-  }
-  o.orientation.normalize();
-  if (!o.position.allFinite()) r.fail("pose.position is not finite");
-  return o;
+  CdrReader in(data, size, where, kOdometryRos2);
+  Odometry odometry;
+  odometry.header = in.readHeader();
+  readOdometryFields(in, odometry);
+  return odometry;
 }
 
 }  // namespace sgraphs::input::ros

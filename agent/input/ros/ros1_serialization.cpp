@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "agent/input/ros/input_error.hpp"
+#include "agent/input/ros/message_fields.hpp"
 
 namespace sgraphs::input::ros {
 namespace {
@@ -40,6 +41,14 @@ class Reader {
     return length;
   }
 
+  void bytes(std::vector<std::uint8_t>& out, const char* field) {
+    const auto n = arrayLength(1, field);
+    const auto* p = take(n, field);
+    out.assign(p, p + n);
+  }
+
+  void skipDoubles(std::size_t n, const char* field) { take(n * sizeof(double), field); }
+
   const std::uint8_t* take(std::size_t n, const char* field) {
     if (n > size_ - pos_) {
       fail(field,
@@ -55,6 +64,10 @@ class Reader {
       throw InputError(where_ + ": " + message + " has " + std::to_string(size_ - pos_) +
                        " bytes after its last field (not this message type?)");
     }
+  }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(where_ + ": " + what);
   }
 
  private:
@@ -95,24 +108,7 @@ PointCloud2 decodePointCloud2Ros1(const std::uint8_t* data, std::size_t size,
   PointCloud2 cloud;
   cloud.header = readHeader(in);
   checkStamp(cloud.header, where);
-  cloud.height = in.value<std::uint32_t>("height");
-  cloud.width = in.value<std::uint32_t>("width");
-  // A PointField is at least a name length, offset, datatype and count: 13 bytes.
-  const auto field_count = in.arrayLength(13, "fields");
-  cloud.fields.resize(field_count);
-  for (auto& field : cloud.fields) {
-    field.name = in.string("fields.name");
-    field.offset = in.value<std::uint32_t>("fields.offset");
-    field.datatype = in.value<std::uint8_t>("fields.datatype");
-    field.count = in.value<std::uint32_t>("fields.count");
-  }
-  cloud.is_bigendian = in.value<std::uint8_t>("is_bigendian") != 0;
-  cloud.point_step = in.value<std::uint32_t>("point_step");
-  cloud.row_step = in.value<std::uint32_t>("row_step");
-  const auto data_size = in.arrayLength(1, "data");
-  const auto* bytes = in.take(data_size, "data");
-  cloud.data.assign(bytes, bytes + data_size);
-  cloud.is_dense = in.value<std::uint8_t>("is_dense") != 0;
+  readPointCloud2Fields(in, cloud);
   in.expectEnd("sensor_msgs/PointCloud2");
   return cloud;
 }
@@ -122,16 +118,7 @@ Odometry decodeOdometryRos1(const std::uint8_t* data, std::size_t size, const st
   Odometry odometry;
   odometry.header = readHeader(in);
   checkStamp(odometry.header, where);
-  odometry.child_frame_id = in.string("child_frame_id");
-  for (int i = 0; i < 3; ++i) odometry.position[i] = in.value<double>("pose.pose.position");
-  const double qx = in.value<double>("pose.pose.orientation");
-  const double qy = in.value<double>("pose.pose.orientation");
-  const double qz = in.value<double>("pose.pose.orientation");
-  const double qw = in.value<double>("pose.pose.orientation");
-  odometry.orientation = Eigen::Quaterniond(qw, qx, qy, qz);
-  in.take(36 * sizeof(double), "pose.covariance");
-  in.take(6 * sizeof(double), "twist.twist");
-  in.take(36 * sizeof(double), "twist.covariance");
+  readOdometryFields(in, odometry);
   in.expectEnd("nav_msgs/Odometry");
   return odometry;
 }
