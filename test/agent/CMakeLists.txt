@@ -7,7 +7,7 @@ if(TARGET sgraphs_agent_config)
                    LIBS sgraphs_agent_config LABELS unit)
 endif()
 if(TARGET sgraphs_agent_daemon AND TARGET sgraphs_sim)
-  sgraphs_add_test(agent_state_tests SOURCES state_store_test.cpp
+  sgraphs_add_test(agent_state_tests SOURCES state_store_test.cpp state_refusal_test.cpp
                    LIBS sgraphs_agent_daemon sgraphs_sim LABELS unit)
   target_include_directories(agent_state_tests PRIVATE ${PROJECT_SOURCE_DIR}/test/broker
                                                        ${PROJECT_SOURCE_DIR}/test/descriptor)
