@@ -13,4 +13,4 @@ if(TARGET sgraphs_sim_octree)
 endif()
 sgraphs_add_test(sim_fuzz_regression_test SOURCES scenario_fuzz_regression_test.cpp LIBS sgraphs_sim
                  LABELS unit)
-sgraphs_add_test(sim_effects_test SOURCES effects_test.cpp LIBS sgraphs_sim LABELS unit)
+sgraphs_add_test(sim_effects_test SOURCES effects_test.cpp effects_motion_test.cpp LIBS sgraphs_sim LABELS unit)
