@@ -33,7 +33,7 @@ endfunction()
 
 # Each part owns its CMakeLists; parts not yet written are skipped. SGRAPHS_PARTS narrows the
 # build for development (e.g. -DSGRAPHS_PARTS="idl;common;common/dds"); the default is all.
-set(SGRAPHS_PARTS "idl;common;common/dds;sim;tools/launch;broker;agent" CACHE STRING "Parts to build")
+set(SGRAPHS_PARTS "idl;common;common/dds;sim;tools/launch;tools/foxglove;broker;agent" CACHE STRING "Parts to build")
 foreach(part ${SGRAPHS_PARTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})

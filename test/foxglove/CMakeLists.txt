@@ -1,0 +1,10 @@
+# The Foxglove WebSocket server (tools/foxglove): the protocol against a raw WebSocket client, and
+# the view of Scenes against @foxglove/ws-protocol's client (node, test/viz/clients).
+if(TARGET sgraphs_foxglove)
+  find_package(websocketpp CONFIG REQUIRED)
+  sgraphs_add_test(foxglove_server_tests SOURCES foxglove_server_test.cpp
+                   LIBS sgraphs_foxglove websocketpp::websocketpp nlohmann_json::nlohmann_json Threads::Threads
+                   LABELS unit)
+  target_compile_definitions(foxglove_server_tests PRIVATE ASIO_STANDALONE)
+  target_include_directories(foxglove_server_tests PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
