@@ -1,7 +1,8 @@
 // sgraphs-monitor against real agents on loopback: the 2-robot construction_site run (rate 4,
-// shared clock) watched by the monitor with its web page on. Checked against the agents' own
-// outputs: both agents reported, their room counts equal to map.json's own rooms, the alignment
-// a <-> b as the agents published it, the exit once they are gone; the page's pixels inside
+// shared clock) watched by the monitor with its web page and Foxglove server on. Checked against
+// the agents' own outputs: both agents reported, their room counts equal to map.json's own
+// rooms, the alignment a <-> b as the agents published it, the exit once they are gone; the
+// Foxglove scenes (through @foxglove/ws-protocol's client); the page's pixels inside
 // ground-truth rooms (world.yaml, moved into a's map frame by a's start pose) in the tint of
 // the agent that mapped them; and that the monitor never wrote: no user DataWriter in
 // discovery, no RTPS DATA from a user writer of its participant in a tshark capture. Domain 122.
@@ -126,17 +127,18 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   ASSERT_TRUE(watcher.started());
 
   ChildProcess monitor({bin + "/sgraphs-monitor", "--set", "dds.domain_id=" + std::to_string(domain), "--set",
-                        "dds.shared_memory=false", "--http", "0", "--exit-when-gone", "25", "--wait", "90",
+                        "dds.shared_memory=false", "--http", "0", "--foxglove", "0", "--exit-when-gone", "30", "--wait", "90",
                         "--log-period", "2", "--fleet-json", (dir / "fleet.json").string()},
                        dir / "monitor.out", dir / "monitor.err");
   std::smatch match;
   std::string err;
-  const std::regex started("participant ([0-9a-f]{24}); page on http://127\\.0\\.0\\.1:([0-9]+)/");
+  const std::regex started(
+      "participant ([0-9a-f]{24}); page on http://127\\.0\\.0\\.1:([0-9]+)/; foxglove on ws://127\\.0\\.0\\.1:([0-9]+)");
   ASSERT_TRUE(eventually(15s, [&] {
     err = fileText(dir / "monitor.err");
     return std::regex_search(err, match, started);
   })) << err;
-  const std::string prefix = match[1], port = match[2];
+  const std::string prefix = match[1], port = match[2], foxglove_port = match[3];
 
   launch::FleetConfig config;
   config.agent_binary = bin + "/sgraphs-agent";
@@ -151,7 +153,12 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   ASSERT_TRUE(fleet.start(error)) << error;
   for (const auto& [name, code] : fleet.wait(6min)) ASSERT_EQ(code, 0) << name << " (see its agent.log)";
 
-  // The agents are gone; the monitor still holds their maps (--exit-when-gone 25): the page now.
+  // The agents are gone; the monitor still holds their maps (--exit-when-gone 30): the views now.
+  const std::string clients = std::string(SGRAPHS_SOURCE_DIR) + "/test/viz/clients";
+  ASSERT_TRUE(fs::exists(clients + "/node_modules/@foxglove/ws-protocol"))
+      << "no " << clients << "/node_modules (scripts/setup runs npm ci there)";
+  const std::string foxglove_out = run("cd '" + clients + "' && node foxglove_client.mjs ws://127.0.0.1:" + foxglove_port +
+                                       " --seconds 15 --expect-topics /a/map/scene,/b/map/scene,/tf 2>&1");
   const Json maps[] = {readJson(dir / "run" / "a" / "map.json"), readJson(dir / "run" / "b" / "map.json")};
   const Eigen::Isometry3d T_world_a = isometry(world["robots"][0]["T_world_odom"]);
   ASSERT_EQ(world["robots"][0]["name"].as<std::string>(), "a");
@@ -219,6 +226,26 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   ASSERT_EQ(fleet_json["chains"].size(), 1u);
   EXPECT_EQ(fleet_json["chains"][0]["to"], "b");
   EXPECT_TRUE(fleet_json["chains"][0]["via"].empty());
+
+  // Foxglove: the merged scene in a's frame holds both agents' rooms (latched: a client that
+  // connects late gets them), b's own scene its rooms, /tf the transform a -> b.
+  // The client's summary is its last line.
+  const std::size_t last_line = foxglove_out.rfind('\n', foxglove_out.find_last_not_of('\n'));
+  const Json foxglove = Json::parse(foxglove_out.substr(last_line == std::string::npos ? 0 : last_line + 1), nullptr, false);
+  ASSERT_TRUE(foxglove.contains("messages")) << foxglove_out;
+  EXPECT_TRUE(foxglove["missingTopics"].empty()) << foxglove_out;
+  EXPECT_TRUE(foxglove["failures"].empty()) << foxglove["failures"];
+  const auto cubes = [&](const std::string& topic, const std::string& entity) {
+    for (const auto& e : foxglove["last"][topic]["message"]["entities"])
+      if (e["id"] == entity) return static_cast<int>(e["cubes"].size());
+    return 0;
+  };
+  EXPECT_EQ(cubes("/a/map/scene", "a/rooms"), ownRooms(maps[0]));
+  EXPECT_EQ(cubes("/a/map/scene", "b/rooms"), ownRooms(maps[1]));
+  EXPECT_EQ(cubes("/b/map/scene", "b/rooms"), ownRooms(maps[1]));
+  ASSERT_FALSE(foxglove["last"]["/tf"]["message"]["transforms"].empty());
+  EXPECT_EQ(foxglove["last"]["/tf"]["message"]["transforms"][0]["parent_frame_id"], "a/map");
+  EXPECT_EQ(foxglove["last"]["/tf"]["message"]["transforms"][0]["child_frame_id"], "b/map");
 
   // The page: rooms in the colour of the agent that mapped them (both mapped "central": the
   // later name, b, is drawn on top), and the background outside every room.

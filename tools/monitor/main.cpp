@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <ctime>
@@ -62,7 +63,7 @@ struct Options {
 // What one refresh shows, taken under the model's lock.
 struct Snapshot {
   std::string reference, table, log_lines, fleet_json, scene_json;
-  std::vector<sgraphs::viz::Scene> scenes;  // merged first, then one per agent
+  std::vector<sgraphs::viz::Scene> scenes;  // the merged one, then every other agent's own
   std::size_t agents = 0, alive = 0;
 };
 
@@ -79,9 +80,14 @@ Snapshot snapshot(sgraphs::monitor::SharedFleet& fleet, const Options& options, 
   s.agents = model.agents().size();
   s.alive = model.aliveCount(now_s);
   if (scenes) {
-    s.scenes.push_back(model.mergedScene(s.reference, now_s));
-    for (const auto& [name, view] : model.agents()) s.scenes.push_back(model.agentScene(name, now_s));
-    s.scene_json = m::sceneJson(s.scenes.front()).dump();
+    // Stamped with the latest robot time an agent reported. The merged scene is drawn in the
+    // reference's frame, so it stands for the reference's own; every other agent has its own.
+    double stamp_s = 0.0;
+    for (const auto& [name, view] : model.agents()) stamp_s = std::max(stamp_s, view.status.stamp_s);
+    if (!s.reference.empty()) s.scenes.push_back(model.mergedScene(s.reference, stamp_s));
+    for (const auto& [name, view] : model.agents())
+      if (name != s.reference) s.scenes.push_back(model.agentScene(name, stamp_s));
+    s.scene_json = m::sceneJson(s.scenes.empty() ? sgraphs::viz::Scene{} : s.scenes.front()).dump();
   }
   return s;
 }
@@ -165,6 +171,9 @@ int main(int argc, char** argv) {
   const bool tty = isatty(STDOUT_FILENO) == 1;
   std::cerr << "sgraphs-monitor: reading domain " << domain << " as participant " << reader->guidPrefix();
   if (http) std::cerr << "; page on http://" << o.bind << ":" << http->port() << "/";
+#ifdef SGRAPHS_MONITOR_FOXGLOVE
+  if (foxglove) std::cerr << "; foxglove on ws://" << o.bind << ":" << foxglove->port();
+#endif
   std::cerr << std::endl;
 
   const bool want_scenes = http != nullptr || o.foxglove_port >= 0;
