@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "agent/daemon/transport.hpp"
+#include "common/dds/endpoint.hpp"
+#include "idl/sgraphsPubSubTypes.h"
 
 namespace sgraphs::monitor {
 
@@ -49,6 +51,28 @@ AlignmentUpdate plain(const msg::Alignment& s) {
 
 }  // namespace
 
+struct FleetReader::Readers {
+  template <class T, class P>
+  using R = std::unique_ptr<dds::Reader<T, P>>;
+  R<msg::AgentStatus, msg::AgentStatusPubSubType> status;
+  R<msg::RoomDescriptor, msg::RoomDescriptorPubSubType> descriptor;
+  R<msg::RoomVertex, msg::RoomVertexPubSubType> room;
+  R<msg::PlaneVertex, msg::PlaneVertexPubSubType> plane;
+  R<msg::GeometryRequest, msg::GeometryRequestPubSubType> request;
+  R<msg::RoomGeometry, msg::RoomGeometryPubSubType> geometry;
+  R<msg::Alignment, msg::AlignmentPubSubType> alignment;
+  // Readers first (their listeners touch the model), in reverse order of creation.
+  ~Readers() {
+    alignment.reset();
+    geometry.reset();
+    request.reset();
+    plane.reset();
+    room.reset();
+    descriptor.reset();
+    status.reset();
+  }
+};
+
 template <class T>
 bool FleetReader::accept(const T& sample, const fdds::SampleInfo& info) {
   // The monitor is no agent: no sample can claim to be ours ("" is never a valid author).
@@ -83,35 +107,30 @@ FleetReader::FleetReader(const dds::DdsConfig& config, const dds::SecurityConfig
     };
   };
   const auto nothing = [](FleetModel&, const auto&, double) {};
-  status_r_ = std::make_unique<dds::Reader<msg::AgentStatus, msg::AgentStatusPubSubType>>(
+  readers_ = std::make_unique<Readers>();
+  Readers& r = *readers_;
+  r.status = std::make_unique<dds::Reader<msg::AgentStatus, msg::AgentStatusPubSubType>>(
       p, topics::kStatus, K::kStatus, traffic_,
       handler(topics::kStatus, [](FleetModel& m, const msg::AgentStatus& s, double t) { m.onStatus(plain(s), t); }));
-  descriptor_r_ = std::make_unique<dds::Reader<msg::RoomDescriptor, msg::RoomDescriptorPubSubType>>(
+  r.descriptor = std::make_unique<dds::Reader<msg::RoomDescriptor, msg::RoomDescriptorPubSubType>>(
       p, topics::kRoomDescriptors, K::kState, traffic_, handler(topics::kRoomDescriptors, nothing));
-  room_r_ = std::make_unique<dds::Reader<msg::RoomVertex, msg::RoomVertexPubSubType>>(
+  r.room = std::make_unique<dds::Reader<msg::RoomVertex, msg::RoomVertexPubSubType>>(
       p, topics::kRoomVertices, K::kState, traffic_,
       handler(topics::kRoomVertices, [](FleetModel& m, const msg::RoomVertex& s, double t) { m.onRoom(plain(s), t); }));
-  plane_r_ = std::make_unique<dds::Reader<msg::PlaneVertex, msg::PlaneVertexPubSubType>>(
+  r.plane = std::make_unique<dds::Reader<msg::PlaneVertex, msg::PlaneVertexPubSubType>>(
       p, topics::kPlaneVertices, K::kState, traffic_,
       handler(topics::kPlaneVertices, [](FleetModel& m, const msg::PlaneVertex& s, double t) { m.onPlane(plain(s), t); }));
-  request_r_ = std::make_unique<dds::Reader<msg::GeometryRequest, msg::GeometryRequestPubSubType>>(
+  r.request = std::make_unique<dds::Reader<msg::GeometryRequest, msg::GeometryRequestPubSubType>>(
       p, topics::kGeometryRequests, K::kRequest, traffic_, handler(topics::kGeometryRequests, nothing));
-  geometry_r_ = std::make_unique<dds::Reader<msg::RoomGeometry, msg::RoomGeometryPubSubType>>(
+  r.geometry = std::make_unique<dds::Reader<msg::RoomGeometry, msg::RoomGeometryPubSubType>>(
       p, topics::kRoomGeometry, K::kBulk, traffic_, handler(topics::kRoomGeometry, nothing));
-  alignment_r_ = std::make_unique<dds::Reader<msg::Alignment, msg::AlignmentPubSubType>>(
+  r.alignment = std::make_unique<dds::Reader<msg::Alignment, msg::AlignmentPubSubType>>(
       p, topics::kAlignments, K::kState, traffic_,
       handler(topics::kAlignments, [](FleetModel& m, const msg::Alignment& s, double t) { m.onAlignment(plain(s), t); }));
 }
 
 FleetReader::~FleetReader() {
-  // Readers first (their listeners touch the model), then the participant.
-  alignment_r_.reset();
-  geometry_r_.reset();
-  request_r_.reset();
-  plane_r_.reset();
-  room_r_.reset();
-  descriptor_r_.reset();
-  status_r_.reset();
+  readers_.reset();
   participant_.reset();
 }
 

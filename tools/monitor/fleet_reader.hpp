@@ -9,10 +9,19 @@
 #include <mutex>
 #include <string>
 
-#include "common/dds/endpoint.hpp"
+#include "common/dds/dds_config.hpp"
+#include "common/dds/security.hpp"
+#include "common/dds/traffic.hpp"
 #include "common/dds/validation.hpp"
-#include "idl/sgraphsPubSubTypes.h"
 #include "tools/monitor/fleet_model.hpp"
+
+namespace eprosima::fastdds::dds {
+class SampleInfo;
+}
+
+namespace sgraphs::dds {
+class Participant;
+}
 
 namespace sgraphs::monitor {
 
@@ -51,15 +60,8 @@ class FleetReader {
   dds::RejectCounters rejected_;
   std::unique_ptr<dds::Participant> participant_;
 
-  template <class T, class P>
-  using R = std::unique_ptr<dds::Reader<T, P>>;
-  R<msg::AgentStatus, msg::AgentStatusPubSubType> status_r_;
-  R<msg::RoomDescriptor, msg::RoomDescriptorPubSubType> descriptor_r_;
-  R<msg::RoomVertex, msg::RoomVertexPubSubType> room_r_;
-  R<msg::PlaneVertex, msg::PlaneVertexPubSubType> plane_r_;
-  R<msg::GeometryRequest, msg::GeometryRequestPubSubType> request_r_;
-  R<msg::RoomGeometry, msg::RoomGeometryPubSubType> geometry_r_;
-  R<msg::Alignment, msg::AlignmentPubSubType> alignment_r_;
+  struct Readers;  // one per topic (fleet_reader.cpp: only it sees the generated types)
+  std::unique_ptr<Readers> readers_;
 };
 
 }  // namespace sgraphs::monitor
