@@ -5,7 +5,8 @@
 // Foxglove scenes (through @foxglove/ws-protocol's client); the page's pixels inside
 // ground-truth rooms (world.yaml, moved into a's map frame by a's start pose) in the tint of
 // the agent that mapped them; and that the monitor never wrote: no user DataWriter in
-// discovery, no RTPS DATA from a user writer of its participant in a tshark capture. Domain 122.
+// discovery, no more samples received by an agent than its peer sent, no RTPS DATA from a user
+// writer of its participant in a tshark capture. DDS domain 122.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -293,6 +294,16 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
         << counts;
     return n;
   };
+  // And what the agents counted: on every topic, no more samples received than the peer sent.
+  for (const std::string name : {"a", "b"}) {
+    const std::string peer = name == "a" ? "b" : "a";
+    const Json stats = readJson(dir / "run" / name / "stats.json"), peer_stats = readJson(dir / "run" / peer / "stats.json");
+    ASSERT_TRUE(stats.contains("topics") && peer_stats.contains("topics")) << name;
+    for (const auto& [topic, counts] : stats["topics"].items()) {
+      EXPECT_LE(counts["samples_received"].get<int>(), peer_stats["topics"][topic]["samples_sent"].get<int>())
+          << name << " received on " << topic << " more than " << peer << " sent";
+    }
+  }
   const auto of_monitor = writes(prefix);
   EXPECT_GT(of_monitor[1], 0) << "the capture shows no discovery DATA of the monitor: wrong prefix?";
   EXPECT_EQ(of_monitor[2], 0) << "the monitor wrote user samples";
