@@ -4,11 +4,11 @@
 #include <zstd.h>
 
 #include <algorithm>
-#include <array>
 #include <cstring>
 
 #include "agent/input/ros/cdr.hpp"
 #include "agent/input/ros/input_error.hpp"
+#include "common/crc32.hpp"
 
 namespace sgraphs::input::ros {
 
@@ -64,21 +64,6 @@ class Cursor {
   std::size_t pos_ = 0;
   const std::string& where_;
 };
-
-std::uint32_t crc32(const std::uint8_t* data, std::size_t size) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-      std::uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  std::uint32_t c = 0xFFFFFFFFu;
-  for (std::size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xFF] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
-}
 
 // The output grows as the decoder fills it, up to the size the chunk declares: a corrupt size
 // costs no more memory than the data really holds.
