@@ -239,6 +239,7 @@ broker:                           # the Graph Broker (paper §III-C, broker/brok
 
 output:
   dir: out/agent                  # trajectory.tum, map.json, stats.json, ... land here
+  mcap: true                      # record the map into <output.dir>/map.mcap (opens in Foxglove)
 
 log:
   level: info                     # trace | debug | info | warn | error | off

@@ -13,7 +13,7 @@ add_library(sgraphs_agent_daemon daemon.cpp daemon_state.cpp transport.cpp peer_
             publisher.cpp output_writer.cpp fault_stats.cpp
             session.cpp wire.cpp state_store.cpp)
 # The map as the views draw it (common/viz).
-target_sources(sgraphs_agent_daemon PRIVATE map_scene.cpp)
+target_sources(sgraphs_agent_daemon PRIVATE map_scene.cpp map_recording.cpp)
 target_link_libraries(sgraphs_agent_daemon PUBLIC sgraphs_agent_config sgraphs_agent_input
                       sgraphs_dds sgraphs_slam sgraphs_broker sgraphs_fusion sgraphs_descriptor sgraphs_viz
                       spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)

@@ -70,6 +70,7 @@ struct PublishSection {
 
 struct OutputSection {
   std::string dir = "out/agent";  // created if missing
+  bool mcap = true;               // record the map into <dir>/map.mcap (Foxglove)
 };
 
 struct LogSection {

@@ -389,6 +389,8 @@ std::vector<ConfigKey> configKeys(AgentConfig& c) {
   append(keys, {
                    {"output.dir", &c.output.dir, nonEmpty(),
                     "trajectory.tum, map.json, stats.json, ... land here"},
+                   {"output.mcap", &c.output.mcap, anyValue(),
+                    "record the map into <output.dir>/map.mcap (opens in Foxglove)"},
                    {"log.level", &c.log.level,
                     oneOf({"trace", "debug", "info", "warn", "error", "off"}), "trace | debug | info | warn | error | off"},
                    {"log.file", &c.log.file, anyValue(), "also log here when set"},

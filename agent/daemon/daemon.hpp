@@ -12,6 +12,7 @@
 #include "agent/daemon/config.hpp"
 #include "agent/daemon/event_queue.hpp"
 #include "agent/daemon/inbox.hpp"
+#include "agent/daemon/map_recording.hpp"
 #include "agent/daemon/peer_table.hpp"
 #include "agent/daemon/session.hpp"
 #include "agent/daemon/state_store.hpp"
@@ -61,6 +62,7 @@ class Daemon {
   PeerTable peers_;
   RecordingInbox recording_;          // bare peers and synthetic input: what arrived
   std::unique_ptr<Session> session_;  // input.type sim | dataset
+  std::unique_ptr<MapRecording> map_recording_;  // output.mcap, with a session
   std::set<std::string> geometry_requested_;  // peers whose first room we asked for
   double input_ended_s_ = -1.0;               // uptime at which the input ended; <0 = running
   std::string input_error_;                   // the input failed while playing: why

@@ -6,3 +6,12 @@ sgraphs_add_test(viz_tests SOURCES foxglove_json_test.cpp map_scene_test.cpp
 sgraphs_add_test(mcap_writer_tests SOURCES mcap_writer_test.cpp
                  LIBS sgraphs_viz sgraphs_ros_input PkgConfig::ZSTD PkgConfig::LZ4 LABELS unit)
 target_include_directories(mcap_writer_tests PRIVATE ${PROJECT_SOURCE_DIR})
+
+# An agent's map.mcap through test/viz/clients/check_mcap.mjs (@mcap/core, @foxglove/schemas):
+# one construction_site run as fast as it plays and one killed mid-run (about 30 s of wall time).
+if(TARGET sgraphs-agent)
+  sgraphs_add_test(mcap_integration_tests SOURCES mcap_agent_test.cpp
+                   LIBS sgraphs_launch nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
+  target_include_directories(mcap_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(mcap_integration_tests sgraphs-agent)
+endif()
