@@ -64,6 +64,7 @@ bool MapRecording::record(const SessionOutputs& outputs) {
 void MapRecording::close() {
   if (closed_) return;
   closed_ = true;
+  if (failed_) return;  // said when it failed; what is in the file stays as it is
   const auto start = std::chrono::steady_clock::now();
   try {
     writer_.close();

@@ -17,6 +17,12 @@
 #include "test/viz/mcap_walk.hpp"
 
 namespace sgraphs::viz {
+
+// Test names and failures print the compression by name.
+void PrintTo(McapWriterOptions::Compression c, std::ostream* os) {
+  *os << (c == McapWriterOptions::Compression::kZstd ? "zstd" : "none");
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -332,6 +338,15 @@ TEST(McapWriter, BadUseIsAnErrorNamingTheFile) {
     expectError([&] { w.write(3, 0, "x"); }, path + ": message on channel 3");
     w.close();
     expectError([&] { w.write(1, 0, "x"); }, "after close()");
+  }
+  // A full disk: the chunk's write fails, naming the file, and the writer takes nothing more.
+  if (fs::exists("/dev/full")) {
+    McapWriter full("/dev/full");
+    const auto channel = full.addChannel(0, "/t", "json");
+    full.write(channel, 0, "{}");
+    expectError([&] { full.flush(); }, "/dev/full: ");
+    expectError([&] { full.write(channel, 1, "{}"); }, "after a failed write");
+    full.close();  // does nothing more (the destructor neither)
   }
   // An empty file that was closed is still a whole MCAP file (Header .. Footer).
   const std::string file = test::readWholeFile(path);
