@@ -52,7 +52,8 @@ Daemon::Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source)
     if (!source) throw std::runtime_error("input: no source for input.type " + config_.input.type);
     session_ = std::make_unique<Session>(config_, *transport_, std::move(source));
     if (config_.output.mcap)
-      map_recording_ = std::make_unique<MapRecording>((std::filesystem::path(config_.output.dir) / "map.mcap").string());
+      map_recording_ = std::make_unique<MapRecording>(
+          (std::filesystem::path(config_.output.dir) / "map.mcap").string());
   }
   clock_start_unix_s_ = config_.input.start_unix_s > 0.0 ? config_.input.start_unix_s : unix_started_s_;
   if (!config_.agent.state_dir.empty()) {

@@ -41,6 +41,7 @@ class Daemon {
   void onTick();
   void publishStatus(const std::string& state);
   void publishSynthetic();
+  // stats.json (received.json for a bare peer) and, with output.mcap, a snapshot into map.mcap.
   void writeOutputs() const;
   double uptime() const;
   // Robot time now on the replay clock (input.rate, input.start_unix_s).

@@ -24,7 +24,8 @@ std::uint16_t MapRecording::channelOf(const std::string& topic, const std::strin
                                       const std::string& schema) {
   if (auto it = channels_.find(topic); it != channels_.end()) return it->second;
   auto s = schemas_.find(schema_name);
-  if (s == schemas_.end()) s = schemas_.emplace(schema_name, writer_.addSchema(schema_name, "jsonschema", schema)).first;
+  if (s == schemas_.end())
+    s = schemas_.emplace(schema_name, writer_.addSchema(schema_name, "jsonschema", schema)).first;
   return channels_[topic] = writer_.addChannel(s->second, topic, "json");
 }
 
@@ -74,9 +75,11 @@ void MapRecording::close() {
   }
   stats_.write_s += secondsSince(start);
   stats_.bytes = writer_.stats().bytes;
-  spdlog::info("output.mcap: {} ({} messages in {} snapshots, {} bytes; {:.1f} ms building scenes, "
-               "{:.1f} ms writing)", writer_.path(), stats_.messages, stats_.records, stats_.bytes,
-               stats_.scene_s * 1e3, stats_.write_s * 1e3);
+  spdlog::info(
+      "output.mcap: {} ({} messages in {} snapshots, {} bytes; {:.1f} ms building scenes, "
+      "{:.1f} ms writing)",
+      writer_.path(), stats_.messages, stats_.records, stats_.bytes, stats_.scene_s * 1e3,
+      stats_.write_s * 1e3);
 }
 
 }  // namespace sgraphs::agent

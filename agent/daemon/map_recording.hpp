@@ -19,11 +19,11 @@
 namespace sgraphs::agent {
 
 struct MapRecordingStats {
-  std::uint64_t records = 0;      // calls to record() that wrote
+  std::uint64_t records = 0;  // calls to record() that wrote
   std::uint64_t messages = 0;
-  std::uint64_t bytes = 0;        // in the file so far
-  double scene_s = 0.0;           // wall time building scenes and their JSON
-  double write_s = 0.0;           // wall time in the MCAP writer
+  std::uint64_t bytes = 0;  // in the file so far
+  double scene_s = 0.0;     // wall time building scenes and their JSON
+  double write_s = 0.0;     // wall time in the MCAP writer
 };
 
 class MapRecording {
@@ -40,7 +40,8 @@ class MapRecording {
   const MapRecordingStats& stats() const { return stats_; }
 
  private:
-  std::uint16_t channelOf(const std::string& topic, const std::string& schema_name, const std::string& schema);
+  std::uint16_t channelOf(const std::string& topic, const std::string& schema_name,
+                          const std::string& schema);
 
   viz::McapWriter writer_;
   std::map<std::string, std::uint16_t> schemas_;   // by name

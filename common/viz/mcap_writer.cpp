@@ -11,8 +11,17 @@ namespace {
 constexpr char kMagic[8] = {'\x89', 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 
 enum Op : std::uint8_t {
-  kHeader = 0x01, kFooter = 0x02, kSchema = 0x03, kChannel = 0x04, kMessage = 0x05, kChunk = 0x06,
-  kMessageIndex = 0x07, kChunkIndex = 0x08, kStatistics = 0x0B, kSummaryOffset = 0x0E, kDataEnd = 0x0F,
+  kHeader = 0x01,
+  kFooter = 0x02,
+  kSchema = 0x03,
+  kChannel = 0x04,
+  kMessage = 0x05,
+  kChunk = 0x06,
+  kMessageIndex = 0x07,
+  kChunkIndex = 0x08,
+  kStatistics = 0x0B,
+  kSummaryOffset = 0x0E,
+  kDataEnd = 0x0F,
 };
 
 // Little-endian serialisation of the spec's field types into a byte string.
@@ -94,7 +103,8 @@ void McapWriter::append(const std::string& bytes) {
   stats_.bytes += bytes.size();
 }
 
-std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& encoding, std::string_view data) {
+std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& encoding,
+                                    std::string_view data) {
   checkOpen("addSchema");
   if (schemas_.size() >= 0xFFFF) fail("too many schemas (at most 65535)");
   schemas_.push_back({name, encoding, std::string(data)});
@@ -113,8 +123,8 @@ std::uint16_t McapWriter::addChannel(std::uint16_t schema_id, const std::string&
                                      const std::map<std::string, std::string>& metadata) {
   checkOpen("addChannel");
   if (schema_id > schemas_.size())
-    throw McapWriteError(path_ + ": channel " + topic + " refers to schema " + std::to_string(schema_id) +
-                         ", which was not added");
+    throw McapWriteError(path_ + ": channel " + topic + " refers to schema " +
+                         std::to_string(schema_id) + ", which was not added");
   if (channels_.size() >= 0xFFFF) fail("too many channels (at most 65535)");
   channels_.push_back({schema_id, topic, message_encoding, metadata, 0, 0});
   const auto id = static_cast<std::uint16_t>(channels_.size());
@@ -131,7 +141,8 @@ std::uint16_t McapWriter::addChannel(std::uint16_t schema_id, const std::string&
 void McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time_ns, std::string_view data) {
   checkOpen("write");
   if (channel_id == 0 || channel_id > channels_.size())
-    throw McapWriteError(path_ + ": message on channel " + std::to_string(channel_id) + ", which was not added");
+    throw McapWriteError(path_ + ": message on channel " + std::to_string(channel_id) +
+                         ", which was not added");
   Channel& channel = channels_[channel_id - 1];
   chunk_.index[channel_id].emplace_back(log_time_ns, chunk_.records.size());
   std::string content;
@@ -161,8 +172,8 @@ void McapWriter::writeChunk() {
   if (zstd_) {
     compression = "zstd";
     compressed.resize(ZSTD_compressBound(records.size()));
-    const std::size_t n = ZSTD_compressCCtx(zstd_.get(), compressed.data(), compressed.size(), records.data(),
-                                            records.size(), options_.zstd_level);
+    const std::size_t n = ZSTD_compressCCtx(zstd_.get(), compressed.data(), compressed.size(),
+                                            records.data(), records.size(), options_.zstd_level);
     if (ZSTD_isError(n)) fail(std::string("zstd: ") + ZSTD_getErrorName(n));
     compressed.resize(n);
   }
@@ -297,7 +308,8 @@ void McapWriter::close() {
   put<std::uint64_t>(tail, 20);
   put<std::uint64_t>(tail, summary_start);
   put<std::uint64_t>(tail, summary_offset_start);
-  put<std::uint32_t>(tail, crc32(tail.data(), tail.size()));  // summary start .. summary_offset_start
+  put<std::uint32_t>(tail,
+                     crc32(tail.data(), tail.size()));  // summary start .. summary_offset_start
   tail.append(kMagic, sizeof(kMagic));
   append(tail);
   if (std::fclose(file_.release()) != 0) fail(std::string("close failed: ") + std::strerror(errno));

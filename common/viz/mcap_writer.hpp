@@ -37,15 +37,15 @@ struct McapWriterOptions {
   Compression compression = Compression::kZstd;
   int zstd_level = 3;
   std::size_t chunk_bytes = 1 << 20;  // a chunk is written once its uncompressed records pass this
-  std::string library = "sgraphs";     // the Header's free-form writer name
+  std::string library = "sgraphs";    // the Header's free-form writer name
 };
 
 // What has gone into the file so far (the Statistics record's figures, and the bytes).
 struct McapWriterStats {
   std::uint64_t messages = 0;
-  std::uint32_t chunks = 0;       // written, not counting the open one
-  std::uint64_t bytes = 0;        // bytes in the file
-  std::uint64_t start_time = 0;   // earliest and latest message log_time (0 with no messages)
+  std::uint32_t chunks = 0;      // written, not counting the open one
+  std::uint64_t bytes = 0;       // bytes in the file
+  std::uint64_t start_time = 0;  // earliest and latest message log_time (0 with no messages)
   std::uint64_t end_time = 0;
 };
 
@@ -58,9 +58,11 @@ class McapWriter {
   McapWriter& operator=(const McapWriter&) = delete;
 
   // Ids count up from 1. A schema with an empty encoding is allowed (data then empty).
-  std::uint16_t addSchema(const std::string& name, const std::string& encoding, std::string_view data);
+  std::uint16_t addSchema(const std::string& name, const std::string& encoding,
+                          std::string_view data);
   // schema_id 0 = no schema.
-  std::uint16_t addChannel(std::uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
+  std::uint16_t addChannel(std::uint16_t schema_id, const std::string& topic,
+                           const std::string& message_encoding,
                            const std::map<std::string, std::string>& metadata = {});
   // publish_time is the log time; sequence counts per channel from 1.
   void write(std::uint16_t channel_id, std::uint64_t log_time_ns, std::string_view data);
@@ -108,7 +110,7 @@ class McapWriter {
   };
   std::unique_ptr<std::FILE, Closer> file_;
   bool failed_ = false, closed_ = false;
-  Crc32 data_crc_;  // of every byte before DataEnd
+  Crc32 data_crc_;                 // of every byte before DataEnd
   std::vector<Schema> schemas_;    // id - 1
   std::vector<Channel> channels_;  // id - 1
   std::vector<ChunkIndex> chunk_indexes_;

@@ -23,20 +23,24 @@ using Json = nlohmann::json;
 const fs::path kClients = fs::path(SGRAPHS_SOURCE_DIR) / "test/viz/clients";
 
 std::vector<std::string> simSets(const std::string& rate) {
-  return {"input.type=sim", "input.scenario=construction_site", "input.robot=a", "input.seed=1",
-          "input.rate=" + rate, "agent.linger_s=0", "agent.stats_period_s=1"};
+  return {"input.type=sim",        "input.scenario=construction_site",
+          "input.robot=a",         "input.seed=1",
+          "input.rate=" + rate,    "agent.linger_s=0",
+          "agent.stats_period_s=1"};
 }
 
 // check_mcap.mjs's JSON summary of `file` (extra: e.g. " --stream").
 Json checkMcap(const fs::path& file, const std::string& extra = "") {
-  const std::string command = "cd '" + kClients.string() + "' && node check_mcap.mjs '" + file.string() + "'" + extra;
+  const std::string command =
+      "cd '" + kClients.string() + "' && node check_mcap.mjs '" + file.string() + "'" + extra;
   std::FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run: " + command);
   std::string out;
   char buffer[4096];
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;) out.append(buffer, n);
   const int status = ::pclose(pipe);
-  if (status != 0) throw std::runtime_error(command + " failed (status " + std::to_string(status) + ")");
+  if (status != 0)
+    throw std::runtime_error(command + " failed (status " + std::to_string(status) + ")");
   return Json::parse(out);
 }
 
@@ -50,7 +54,8 @@ int roomsDrawn(const Json& entities) {
   int rooms = 0;
   for (const auto& [id, counts] : entities.items()) {
     const std::string suffix = "/rooms";
-    if (id.size() > suffix.size() && id.compare(id.size() - suffix.size(), suffix.size(), suffix) == 0)
+    if (id.size() > suffix.size() &&
+        id.compare(id.size() - suffix.size(), suffix.size(), suffix) == 0)
       rooms += counts.value("cubes", 0);
   }
   return rooms;
@@ -121,7 +126,8 @@ TEST_F(McapRecording, KilledAgentLeavesTheSnapshotsItWrote) {
   EXPECT_EQ(check["invalid_count"], 0) << check["invalid"].dump(1);
   // A snapshot per agent.stats_period_s (1 s) for the seconds before the kill, every one whole.
   EXPECT_GE(check["stream"]["per_topic"].value("/a/map/scene", 0), 3) << check["stream"].dump();
-  EXPECT_GE(check["stream"]["per_topic"].value("/a/map/trajectory/a", 0), 2) << check["stream"].dump();
+  EXPECT_GE(check["stream"]["per_topic"].value("/a/map/trajectory/a", 0), 2)
+      << check["stream"].dump();
 }
 
 }  // namespace

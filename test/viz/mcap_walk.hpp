@@ -58,7 +58,8 @@ inline std::string readWholeFile(const std::string& path) {
 }
 
 // The records from `from` up to `to` (the end when 0); a partial record at the end throws.
-inline std::vector<McapRecord> walkRecords(const std::string& file, std::size_t from, std::size_t to = 0) {
+inline std::vector<McapRecord> walkRecords(const std::string& file, std::size_t from,
+                                           std::size_t to = 0) {
   if (to == 0) to = file.size();
   std::vector<McapRecord> records;
   McapCursor c(file, from);
@@ -96,8 +97,10 @@ inline McapChunk parseChunk(const std::string& content) {
     k.records = body;
   } else if (k.compression == "zstd") {
     k.records.resize(k.uncompressed_size);
-    const std::size_t n = ZSTD_decompress(k.records.data(), k.records.size(), body.data(), body.size());
-    if (ZSTD_isError(n) || n != k.uncompressed_size) throw std::runtime_error("MCAP walk: bad zstd chunk");
+    const std::size_t n =
+        ZSTD_decompress(k.records.data(), k.records.size(), body.data(), body.size());
+    if (ZSTD_isError(n) || n != k.uncompressed_size)
+      throw std::runtime_error("MCAP walk: bad zstd chunk");
   } else {
     throw std::runtime_error("MCAP walk: compression " + k.compression);
   }

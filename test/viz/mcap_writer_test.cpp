@@ -1,6 +1,8 @@
 // McapWriter: files read back by the project's McapReader (every message, its time and channel),
 // and walked record by record from the spec (every summary offset, index, length and CRC); a
 // writer killed mid-run leaves its finished chunks readable; bad use is an error naming the file.
+#include "common/viz/mcap_writer.hpp"
+
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -12,7 +14,6 @@
 #include "agent/input/ros/input_error.hpp"
 #include "agent/input/ros/mcap_reader.hpp"
 #include "common/crc32.hpp"
-#include "common/viz/mcap_writer.hpp"
 #include "test/input/ros_fixtures.hpp"
 #include "test/viz/mcap_walk.hpp"
 
@@ -53,7 +54,8 @@ class McapWriterTest : public ::testing::TestWithParam<Compression> {
     McapWriter w(path_, options);
     const auto cloud_schema = w.addSchema(input::ros::kPointCloud2Ros2, "ros2msg", "");
     const auto odom_schema = w.addSchema(input::ros::kOdometryRos2, "ros2msg", "");
-    const auto scene_schema = w.addSchema("foxglove.SceneUpdate", "jsonschema", R"({"type":"object"})");
+    const auto scene_schema =
+        w.addSchema("foxglove.SceneUpdate", "jsonschema", R"({"type":"object"})");
     const auto points = w.addChannel(cloud_schema, "/points", "cdr");
     const auto odom = w.addChannel(odom_schema, "/odom", "cdr");
     const auto scene = w.addChannel(scene_schema, "/a/map/scene", "json", {{"agent", "a"}});
@@ -63,7 +65,8 @@ class McapWriterTest : public ::testing::TestWithParam<Compression> {
       w.write(odom, t, bytesOf(test::serialise(test::odometryAt(t * 1e-9, {double(k), 0, 0}, 0))));
       ++counts["/odom"];
       w.write(points, t + kCloudDelayNs,
-              bytesOf(test::serialise(test::xyzCloud({{float(k), 2.0f * k, 3}}, (t + kCloudDelayNs) * 1e-9))));
+              bytesOf(test::serialise(
+                  test::xyzCloud({{float(k), 2.0f * k, 3}}, (t + kCloudDelayNs) * 1e-9))));
       ++counts["/points"];
       if (k % 4 == 0) {
         w.write(scene, t, "{\"k\":" + std::to_string(k) + "}");
@@ -95,11 +98,15 @@ TEST_P(McapWriterTest, ProjectReaderGetsEveryMessageWithItsTimeAndChannel) {
   McapReader reader(path_, {"/points", "/odom"});
   // Channels and the time span come from the summary (Channel and Statistics records).
   std::map<std::string, std::pair<std::string, std::string>> channels;
-  for (const auto& [id, ch] : reader.channels()) channels[ch.topic] = {ch.message_encoding, ch.schema_name};
+  for (const auto& [id, ch] : reader.channels())
+    channels[ch.topic] = {ch.message_encoding, ch.schema_name};
   ASSERT_EQ(channels.size(), 3u);
-  EXPECT_EQ(channels["/points"], std::make_pair(std::string("cdr"), std::string(input::ros::kPointCloud2Ros2)));
-  EXPECT_EQ(channels["/odom"], std::make_pair(std::string("cdr"), std::string(input::ros::kOdometryRos2)));
-  EXPECT_EQ(channels["/a/map/scene"], std::make_pair(std::string("json"), std::string("foxglove.SceneUpdate")));
+  EXPECT_EQ(channels["/points"],
+            std::make_pair(std::string("cdr"), std::string(input::ros::kPointCloud2Ros2)));
+  EXPECT_EQ(channels["/odom"],
+            std::make_pair(std::string("cdr"), std::string(input::ros::kOdometryRos2)));
+  EXPECT_EQ(channels["/a/map/scene"],
+            std::make_pair(std::string("json"), std::string("foxglove.SceneUpdate")));
   EXPECT_NEAR(reader.duration_s(), ((kSteps - 1) * kStepNs + kCloudDelayNs) * 1e-9, 1e-9);
 
   int k_odom = 0, k_cloud = 0;
@@ -156,7 +163,8 @@ TEST_P(McapWriterTest, SummaryOffsetsIndexesAndCrcsPointAtWhatTheyDescribe) {
   EXPECT_EQ(header.string(), "");
   EXPECT_EQ(header.string(), "sgraphs");
   ASSERT_EQ(data.back().op, 0x0F);
-  EXPECT_EQ(test::McapCursor(data.back().content).get<std::uint32_t>(), crc32(file.data(), data.back().offset));
+  EXPECT_EQ(test::McapCursor(data.back().content).get<std::uint32_t>(),
+            crc32(file.data(), data.back().offset));
   std::map<std::uint64_t, const test::McapRecord*> at;
   for (const auto& r : data) at[r.offset] = &r;
 
@@ -226,8 +234,9 @@ TEST_P(McapWriterTest, SummaryOffsetsIndexesAndCrcsPointAtWhatTheyDescribe) {
       for (std::uint32_t i = 0; i < n; ++i) {
         const auto log_time = m.get<std::uint64_t>();
         const auto in_chunk = m.get<std::uint64_t>();
-        const auto records = test::walkRecords(chunk.records, in_chunk, in_chunk + 9 +
-                                               test::McapCursor(chunk.records, in_chunk + 1).get<std::uint64_t>());
+        const auto records = test::walkRecords(
+            chunk.records, in_chunk,
+            in_chunk + 9 + test::McapCursor(chunk.records, in_chunk + 1).get<std::uint64_t>());
         ASSERT_EQ(records.size(), 1u);
         ASSERT_EQ(records[0].op, 0x05);
         const auto message = test::parseMessage(records[0].content);
@@ -281,9 +290,11 @@ TEST_P(McapWriterTest, KilledWriterLeavesItsFinishedChunks) {
       McapWriterOptions options;
       options.compression = GetParam();
       McapWriter w(path_, options);
-      const auto odom = w.addChannel(w.addSchema(input::ros::kOdometryRos2, "ros2msg", ""), "/odom", "cdr");
+      const auto odom =
+          w.addChannel(w.addSchema(input::ros::kOdometryRos2, "ros2msg", ""), "/odom", "cdr");
       for (int k = 0; k < 6; ++k) {
-        w.write(odom, k * kStepNs, bytesOf(test::serialise(test::odometryAt(k * 0.1, {double(k), 0, 0}, 0))));
+        w.write(odom, k * kStepNs,
+                bytesOf(test::serialise(test::odometryAt(k * 0.1, {double(k), 0, 0}, 0))));
         if (k == 2 || k == 4) w.flush();  // chunks of 3 and 2 messages; the 6th stays open
       }
       ::kill(::getpid(), SIGKILL);
@@ -293,7 +304,8 @@ TEST_P(McapWriterTest, KilledWriterLeavesItsFinishedChunks) {
   }
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the writer did not get to the kill";
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+      << "the writer did not get to the kill";
 
   // The project's reader wants the Footer: an unfinished file is an InputError naming it.
   try {
@@ -318,8 +330,11 @@ TEST_P(McapWriterTest, KilledWriterLeavesItsFinishedChunks) {
   EXPECT_EQ(times, (std::vector<std::uint64_t>{0, kStepNs, 2 * kStepNs, 3 * kStepNs, 4 * kStepNs}));
 }
 
-INSTANTIATE_TEST_SUITE_P(Compressions, McapWriterTest, ::testing::Values(Compression::kNone, Compression::kZstd),
-                         [](const auto& info) { return info.param == Compression::kZstd ? "zstd" : "none"; });
+INSTANTIATE_TEST_SUITE_P(Compressions, McapWriterTest,
+                         ::testing::Values(Compression::kNone, Compression::kZstd),
+                         [](const auto& info) {
+                           return info.param == Compression::kZstd ? "zstd" : "none";
+                         });
 
 TEST(McapWriter, BadUseIsAnErrorNamingTheFile) {
   const auto expectError = [](const std::function<void()>& f, const std::string& words) {
@@ -330,8 +345,10 @@ TEST(McapWriter, BadUseIsAnErrorNamingTheFile) {
       EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
     }
   };
-  expectError([] { McapWriter("/nonexistent-dir/x.mcap"); }, "/nonexistent-dir/x.mcap: cannot open");
-  const std::string path = (fs::temp_directory_path() / ("sgraphs-mcap-bad-" + std::to_string(::getpid()))).string();
+  expectError([] { McapWriter("/nonexistent-dir/x.mcap"); },
+              "/nonexistent-dir/x.mcap: cannot open");
+  const std::string path =
+      (fs::temp_directory_path() / ("sgraphs-mcap-bad-" + std::to_string(::getpid()))).string();
   {
     McapWriter w(path);
     expectError([&] { w.addChannel(7, "/t", "json"); }, path + ": channel /t refers to schema 7");
