@@ -6,6 +6,10 @@ sgraphs_add_test(viz_tests SOURCES foxglove_json_test.cpp map_scene_test.cpp
 sgraphs_add_test(mcap_writer_tests SOURCES mcap_writer_test.cpp
                  LIBS sgraphs_viz sgraphs_ros_input PkgConfig::ZSTD PkgConfig::LZ4 LABELS unit)
 target_include_directories(mcap_writer_tests PRIVATE ${PROJECT_SOURCE_DIR})
+# The agent's recording of its map (output.mcap), on maps built in the test.
+sgraphs_add_test(map_recording_tests SOURCES map_recording_test.cpp
+                 LIBS sgraphs_agent_daemon nlohmann_json::nlohmann_json PkgConfig::ZSTD LABELS unit)
+target_include_directories(map_recording_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # An agent's map.mcap through test/viz/clients/check_mcap.mjs (@mcap/core, @foxglove/schemas):
 # one construction_site run as fast as it plays and one killed mid-run (about 30 s of wall time).
