@@ -12,10 +12,12 @@ sgraphs_add_test(map_recording_tests SOURCES map_recording_test.cpp
 target_include_directories(map_recording_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # An agent's map.mcap through test/viz/clients/check_mcap.mjs (@mcap/core, @foxglove/schemas):
-# one construction_site run as fast as it plays and one killed mid-run (about 30 s of wall time).
+# one construction_site run as fast as it plays, one killed mid-run, one stopped by bad input
+# (about 25 s of wall time).
 if(TARGET sgraphs-agent)
   sgraphs_add_test(mcap_integration_tests SOURCES mcap_agent_test.cpp
-                   LIBS sgraphs_launch nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
+                   LIBS sgraphs_launch sgraphs_viz nlohmann_json::nlohmann_json Threads::Threads
+                        PkgConfig::ZSTD LABELS integration)
   target_include_directories(mcap_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(mcap_integration_tests sgraphs-agent)
 endif()

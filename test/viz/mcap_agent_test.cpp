@@ -3,7 +3,8 @@
 // against @foxglove/schemas). One agent maps construction_site robot a as fast as it can; the
 // recording must have messages on every channel, none invalid, the map's robot time as its last
 // log time, and as many rooms in its last scene as map.json holds. A second agent is killed
-// mid-run: its unfinished recording still streams every snapshot it had written.
+// mid-run: its unfinished recording still streams every snapshot it had written. A third stops
+// on bad input (exit 3): its recording is finished all the same.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -12,7 +13,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/viz/mcap_writer.hpp"
+#include "test/input/ros_fixtures.hpp"
 #include "test/support/agent_process.hpp"
+#include "test/viz/mcap_walk.hpp"
 
 namespace sgraphs::test {
 namespace {
@@ -128,6 +132,65 @@ TEST_F(McapRecording, KilledAgentLeavesTheSnapshotsItWrote) {
   EXPECT_GE(check["stream"]["per_topic"].value("/a/map/scene", 0), 3) << check["stream"].dump();
   EXPECT_GE(check["stream"]["per_topic"].value("/a/map/trajectory/a", 0), 2)
       << check["stream"].dump();
+}
+
+// A ROS 2 recording made with McapWriter: odometry and a small cloud every 0.1 s for 2 s, in two
+// chunks; a byte of the second chunk's cloud data flipped, so that its CRC fails mid-run.
+void writeRecordingWithABadSecondChunk(const fs::path& path) {
+  viz::McapWriterOptions options;
+  options.compression = viz::McapWriterOptions::Compression::kNone;
+  options.chunk_bytes = std::size_t{1} << 30;
+  std::uint64_t second_start = 0, second_end = 0;
+  {
+    viz::McapWriter w(path.string(), options);
+    const auto cloud =
+        w.addChannel(w.addSchema(input::ros::kPointCloud2Ros2, "ros2msg", ""), "/points", "cdr");
+    const auto odom =
+        w.addChannel(w.addSchema(input::ros::kOdometryRos2, "ros2msg", ""), "/odom", "cdr");
+    std::vector<Eigen::Vector3f> points;
+    for (int i = 0; i < 2000; ++i)
+      points.emplace_back(3.0f * std::cos(i * 0.01f), 3.0f * std::sin(i * 0.01f), 0.001f * i);
+    for (int k = 0; k <= 20; ++k) {
+      const double t = 0.1 * k;
+      const auto ns = static_cast<std::uint64_t>(std::llround(t * 1e9));
+      const auto bytes = [](const Bytes& b) { return std::string(b.begin(), b.end()); };
+      w.write(odom, ns, bytes(serialise(odometryAt(t, {0.1 * k, 0, 0}, 0))));
+      w.write(cloud, ns, bytes(serialise(xyzCloud(points, t))));
+      if (k == 10) {
+        w.flush();
+        second_start = w.stats().bytes;
+      }
+    }
+    w.flush();
+    second_end = w.stats().bytes;
+    w.close();
+  }
+  std::string file = readWholeFile(path.string());
+  file[(second_start + second_end) / 2] ^= 0x10;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << file;
+}
+
+TEST_F(McapRecording, AgentStoppedByBadInputFinishesItsRecording) {
+  const fs::path bag = dir_ / "bad.mcap";
+  writeRecordingWithABadSecondChunk(bag);
+  AgentProcess agent(
+      "a", dir_, 154,
+      {"input.type=bag", "input.path=" + bag.string(), "input.rate=0", "agent.linger_s=0"});
+  ASSERT_EQ(agent.wait(std::chrono::seconds(120)), 3) << "see " << agent.dir() / "agent.log";
+  EXPECT_NE(readWholeFile((agent.dir() / "agent.log").string()).find("chunk CRC mismatch"),
+            std::string::npos)
+      << "the agent did not stop on the bad chunk; see " << agent.dir() / "agent.log";
+  const Json check = checkMcap(agent.dir() / "map.mcap");
+  EXPECT_TRUE(check.value("complete", false)) << check.dump(1);
+  EXPECT_TRUE(check["stream"]["done"].get<bool>());
+  EXPECT_EQ(check["invalid_count"], 0) << check["invalid"].dump(1);
+  ASSERT_FALSE(check["channels"].empty());
+  EXPECT_EQ(check["channels"][0]["topic"], "/a/map/scene");
+  // The last snapshot holds the frames of the first chunk (0 .. 1 s), played before the bad one.
+  const double end_s = std::stod(check["statistics"]["end_time"].get<std::string>()) * 1e-9;
+  EXPECT_GT(end_s, 0.5);
+  EXPECT_LE(end_s, 1.0 + 1e-9);
+  EXPECT_GT(check["channels"][0]["messages"].get<int>(), 0);
 }
 
 }  // namespace
