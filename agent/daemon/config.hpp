@@ -68,6 +68,13 @@ struct PublishSection {
   double broker_period_s = 0.5;    // a broker matching round every this many wall seconds
 };
 
+// The map and trajectory as ROS 2 topics, for RViz 2 (agent/daemon/ros2_view.hpp).
+struct Ros2Section {
+  bool enabled = false;           // publish rt/sgraphs/<agent>/map and rt/sgraphs/<agent>/path
+  int domain_id = -1;             // the ROS 2 graph's domain (ROS_DOMAIN_ID); -1 = dds.domain_id
+  double period_s = 1.0;          // at most one map and path per this many wall seconds (and on exit)
+};
+
 struct OutputSection {
   std::string dir = "out/agent";  // created if missing
 };
@@ -92,6 +99,7 @@ struct AgentConfig {
   dds::SecurityConfig security;
   dds::ValidationLimits limits;
   OutputSection output;
+  Ros2Section ros2;
   LogSection log;
   SyntheticSection synthetic;
   PublishSection publish;

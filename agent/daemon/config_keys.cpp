@@ -384,6 +384,7 @@ std::vector<ConfigKey> configKeys(AgentConfig& c) {
   Keys keys = agentKeys(c);
   append(keys, fusionKeys(c.fusion));
   append(keys, securityKeys(c.security));
+  append(keys, ros2Keys(c.ros2));
   append(keys, slamKeys(c.slam));
   append(keys, brokerKeys(c.broker));
   append(keys, {
@@ -411,6 +412,7 @@ const std::vector<ConfigSection>& configSections() {
       {"publish", "our vertices go out again only when they changed (paper §III-D)"},
       {"fusion", "peers' maps in ours: T_self_peer refined by associated rooms and walls"},
       {"security", "DDS Security (PKI-DH, Access-Permissions, AES-GCM-GMAC); off: any participant may join"},
+      {"ros2", "the map and trajectory on ROS 2 topics for RViz 2 (own participant, plain DDS, no security)"},
       {"slam", "the local S-Graph (agent/slam/slam_config.hpp)"},
       {"slam.keyframer", "keyframes: distance / angle gate"},
       {"slam.planes", "plane extraction per keyframe: crop, voxel, sequential RANSAC, segments"},

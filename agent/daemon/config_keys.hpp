@@ -56,6 +56,8 @@ struct ConfigSection {
 // The keys of the inter-robot sections (config_keys_fleet.cpp).
 std::vector<ConfigKey> fusionKeys(fusion::FusionConfig& f);
 std::vector<ConfigKey> securityKeys(dds::SecurityConfig& s);
+// The keys of the live views (config_keys_views.cpp).
+std::vector<ConfigKey> ros2Keys(Ros2Section& r);
 
 // Every key, in the order of configs/agent.yaml; the fields are those of `config`.
 std::vector<ConfigKey> configKeys(AgentConfig& config);

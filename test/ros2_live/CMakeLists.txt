@@ -6,6 +6,9 @@ if(CycloneDDS_FOUND AND TARGET sgraphs_ros2_live)
   idlc_generate(TARGET sgraphs_cyclone_ros2_types FILES ${PROJECT_SOURCE_DIR}/idl/ros2/ros2_messages.idl)
   add_executable(cyclone_ros2_publisher cyclone_ros2_publisher.c)
   target_link_libraries(cyclone_ros2_publisher PRIVATE sgraphs_cyclone_ros2_types CycloneDDS::ddsc)
+  # What RViz 2 would read of the agent's ROS 2 views (ros2.enabled), printed as JSON.
+  add_executable(cyclone_ros2_reader cyclone_ros2_reader.c)
+  target_link_libraries(cyclone_ros2_reader PRIVATE sgraphs_cyclone_ros2_types CycloneDDS::ddsc m)
 
   sgraphs_add_test(ros2_live_tests SOURCES ros2_live_test.cpp
                    LIBS sgraphs_ros2_live sgraphs_sim Threads::Threads LABELS unit)
