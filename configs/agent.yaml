@@ -112,6 +112,11 @@ security:                         # DDS Security (PKI-DH, Access-Permissions, AE
   permissions: ""                 # "" = DIR/<agent.name>/permissions.p7s
   partition_key: ""               # "" = DIR/partition.key (the fleet's secret: partitions are keyed agent names)
 
+ros2:                             # the map and trajectory on ROS 2 topics for RViz 2 (own participant, plain DDS, no security)
+  enabled: false                  # publish the map (visualization_msgs/MarkerArray) and trajectory (nav_msgs/Path) for RViz 2
+  domain_id: -1                   # the ROS 2 graph's DDS domain (ROS_DOMAIN_ID); -1 = dds.domain_id
+  period_s: 1.0                   # at most one map and path per this many seconds (and one on exit)
+
 slam:                             # the local S-Graph (agent/slam/slam_config.hpp)
   keyframer:                      # keyframes: distance / angle gate
     min_distance_m: 1.0           # new keyframe after this much travel (m)

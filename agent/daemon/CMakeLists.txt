@@ -25,7 +25,7 @@ add_library(sgraphs_agent_daemon daemon.cpp daemon_state.cpp transport.cpp peer_
 target_sources(sgraphs_agent_daemon PRIVATE map_scene.cpp)
 target_link_libraries(sgraphs_agent_daemon PUBLIC sgraphs_agent_config sgraphs_agent_input
                       sgraphs_dds sgraphs_slam sgraphs_broker sgraphs_fusion sgraphs_descriptor sgraphs_viz
-                      spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)
+                      sgraphs_ros2_view spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)
 sgraphs_warnings(sgraphs_agent_daemon)
 
 add_executable(sgraphs-agent main.cpp)

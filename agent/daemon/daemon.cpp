@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/daemon/fault_stats.hpp"
+#include "agent/daemon/map_scene.hpp"
 #include "agent/input/ros/input_error.hpp"
 #include "agent/daemon/synthetic.hpp"
 
@@ -59,6 +60,12 @@ Daemon::Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source)
     } else {
       spdlog::warn("agent.state_dir: input.type none has no state to save; ignored");
     }
+  }
+  if (config_.ros2.enabled && !session_) spdlog::warn("ros2.enabled: input.type none has no map to show; ignored");
+  if (config_.ros2.enabled && session_) {
+    dds::DdsConfig ros2_dds = config_.dds;
+    if (config_.ros2.domain_id >= 0) ros2_dds.domain_id = config_.ros2.domain_id;
+    ros2_view_ = std::make_unique<Ros2View>(ros2_dds, config_.agent.name);
   }
   spdlog::info("agent '{}' on DDS domain {} (interfaces {}, shm {}, multicast {})",
                config_.agent.name, config_.dds.domain_id, fmt::join(config_.dds.interfaces, ","),
@@ -122,6 +129,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
   const auto status_period = std::chrono::duration<double>(config_.agent.status_period_s);
   auto next_tick = std::chrono::steady_clock::now();
   auto next_stats = next_tick;
+  auto next_view = next_tick;
   auto next_state = next_tick + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(config_.agent.state_period_s));
   while (!stop.load()) {
@@ -142,6 +150,11 @@ void Daemon::run(const std::atomic<bool>& stop) {
       writeOutputs();
       next_stats = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(config_.agent.stats_period_s));
+    }
+    if (ros2_view_ && now >= next_view) {
+      publishViews();
+      next_view = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(config_.ros2.period_s));
     }
     if (state_store_ && now >= next_state) {
       saveState();
@@ -166,6 +179,11 @@ void Daemon::run(const std::atomic<bool>& stop) {
   saveState();
   writeOutputs();
   if (session_) session_->writeOutputs();  // the final map and alignments
+  publishViews();
+}
+
+void Daemon::publishViews() {
+  if (ros2_view_ && session_) ros2_view_->publish(sceneOfMap(session_->outputs()));
 }
 
 bool Daemon::lingeredEnough() const {

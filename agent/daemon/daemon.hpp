@@ -13,6 +13,7 @@
 #include "agent/daemon/event_queue.hpp"
 #include "agent/daemon/inbox.hpp"
 #include "agent/daemon/peer_table.hpp"
+#include "agent/daemon/ros2_view.hpp"
 #include "agent/daemon/session.hpp"
 #include "agent/daemon/state_store.hpp"
 #include "agent/daemon/transport.hpp"
@@ -41,6 +42,8 @@ class Daemon {
   void publishStatus(const std::string& state);
   void publishSynthetic();
   void writeOutputs() const;
+  // ros2.enabled: the map and trajectory to the ROS 2 view.
+  void publishViews();
   double uptime() const;
   // Robot time now on the replay clock (input.rate, input.start_unix_s).
   double replayClock() const;
@@ -70,6 +73,7 @@ class Daemon {
   std::vector<RestartRecord> restarts_;       // every resume of this agent, oldest first
   std::uint64_t state_saves_ = 0, state_save_failures_ = 0;
   double state_saved_unix_s_ = 0.0;
+  std::unique_ptr<Ros2View> ros2_view_;       // ros2.enabled; destroyed first (flushes)
 };
 
 }  // namespace sgraphs::agent

@@ -260,7 +260,7 @@ void Session::fusePeers(double now_s) {
   }
 }
 
-void Session::writeOutputs() const {
+SessionOutputs Session::outputs() const {
   SessionOutputs outputs;
   outputs.self = config_.agent.name;
   outputs.map = fusion_.withImports(sgraph_->snapshot());
@@ -269,7 +269,11 @@ void Session::writeOutputs() const {
   outputs.first_sent_s = &publisher_.firstSent();
   outputs.fusion = &fusion_;
   outputs.now_s = robot_time_s_;
-  if (!writeSessionOutputs(config_.output.dir, outputs)) {
+  return outputs;
+}
+
+void Session::writeOutputs() const {
+  if (!writeSessionOutputs(config_.output.dir, outputs())) {
     spdlog::warn("could not write the outputs into {}", config_.output.dir);
   }
 }

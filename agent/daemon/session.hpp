@@ -14,6 +14,7 @@
 #include "agent/daemon/agent_state.hpp"
 #include "agent/daemon/config.hpp"
 #include "agent/daemon/inbox.hpp"
+#include "agent/daemon/output_writer.hpp"
 #include "agent/daemon/publisher.hpp"
 #include "agent/daemon/transport.hpp"
 #include "agent/fusion/peer_fusion.hpp"
@@ -46,6 +47,8 @@ class Session : public Inbox {
   // After the input: final optimisation, last publication, outputs in output.dir.
   void finish();
   void writeOutputs() const;
+  // What writeOutputs writes and the views draw (sceneOfMap); points into this session.
+  SessionOutputs outputs() const;
 
   // Everything needed to go on after a restart (agent_state.hpp).
   SessionState state() const;

@@ -1,5 +1,9 @@
 # Live ROS 2 topics (agent/input/ros/ros2_live): a publisher of another vendor (Cyclone DDS, its own
 # idlc on idl/ros2/ros2_messages.idl) plays an exported dataset on loopback (domains 195-199).
+# The agent's ROS 2 views (agent/daemon/ros2_view): a reader of that vendor takes them (domains
+# 140-141); their messages are checked without DDS first.
+sgraphs_add_test(ros2_markers_tests SOURCES ros2_markers_test.cpp LIBS sgraphs_ros2_view LABELS unit)
+
 find_package(CycloneDDS CONFIG QUIET)
 if(CycloneDDS_FOUND AND TARGET sgraphs_ros2_live)
   enable_language(C)
@@ -21,5 +25,13 @@ if(CycloneDDS_FOUND AND TARGET sgraphs_ros2_live)
                      LIBS sgraphs_launch sgraphs_eval nlohmann_json::nlohmann_json Threads::Threads LABELS integration)
     target_include_directories(ros2_live_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
     add_dependencies(ros2_live_integration_tests cyclone_ros2_publisher sgraphs-sim sgraphs-agent)
+  endif()
+
+  # The agent's ROS 2 views (ros2.enabled) read by another vendor as RViz 2 would.
+  if(TARGET sgraphs-agent)
+    sgraphs_add_test(ros2_view_integration_tests SOURCES ros2_view_test.cpp
+                     LIBS sgraphs_launch nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads LABELS integration)
+    target_include_directories(ros2_view_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
+    add_dependencies(ros2_view_integration_tests cyclone_ros2_reader sgraphs-agent)
   endif()
 endif()

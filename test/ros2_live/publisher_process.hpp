@@ -1,5 +1,6 @@
-// build/bin/cyclone_ros2_publisher as a child process, kept on loopback (CYCLONEDDS_URI), its
-// stdout in a file; SIGKILLed on destruction if it still runs. Tests only.
+// A Cyclone DDS program of build/bin (cyclone_ros2_publisher, cyclone_ros2_reader) as a child
+// process, kept on loopback (CYCLONEDDS_URI), its stdout in a file; SIGKILLed on destruction if
+// it still runs. Tests only.
 #pragma once
 
 #include <signal.h>
@@ -23,19 +24,12 @@ inline constexpr const char* kCycloneLoopback =
     "<CycloneDDS><Domain><General><Interfaces><NetworkInterface address=\"127.0.0.1\" multicast=\"true\"/>"
     "</Interfaces></General></Domain></CycloneDDS>";
 
-class PublisherProcess {
+class CycloneProcess {
  public:
-  // cyclone_ros2_publisher DOMAIN ROBOT_DIR RATE QOS MAX_CLOUDS STAMP_BASE_S
-  PublisherProcess(int domain, const std::filesystem::path& robot_dir, double rate, const std::string& qos,
-                   long max_clouds, double stamp_base_s, const std::filesystem::path& out)
+  // build/bin/`program` with `args`.
+  CycloneProcess(const std::string& program, std::vector<std::string> args, const std::filesystem::path& out)
       : out_(out) {
-    std::vector<std::string> args = {std::string(SGRAPHS_BIN_DIR) + "/cyclone_ros2_publisher",
-                                     std::to_string(domain),
-                                     robot_dir.string(),
-                                     std::to_string(rate),
-                                     qos,
-                                     std::to_string(max_clouds),
-                                     std::to_string(stamp_base_s)};
+    args.insert(args.begin(), std::string(SGRAPHS_BIN_DIR) + "/" + program);
     // Everything the child needs is built before fork: DDS threads run in this process, and
     // the child only calls async-signal-safe functions.
     std::vector<std::string> env = {std::string("CYCLONEDDS_URI=") + kCycloneLoopback};
@@ -57,14 +51,14 @@ class PublisherProcess {
       _exit(127);
     }
   }
-  ~PublisherProcess() {
+  ~CycloneProcess() {
     if (pid_ > 0 && !exited_) {
       kill(pid_, SIGKILL);
       waitpid(pid_, nullptr, 0);
     }
   }
-  PublisherProcess(const PublisherProcess&) = delete;
-  PublisherProcess& operator=(const PublisherProcess&) = delete;
+  CycloneProcess(const CycloneProcess&) = delete;
+  CycloneProcess& operator=(const CycloneProcess&) = delete;
 
   // The exit code, or -1 if it did not end within `timeout` (it is then killed).
   int wait(std::chrono::seconds timeout) {
@@ -91,6 +85,17 @@ class PublisherProcess {
   pid_t pid_ = -1;
   bool exited_ = false;
   std::filesystem::path out_;
+};
+
+class PublisherProcess : public CycloneProcess {
+ public:
+  // cyclone_ros2_publisher DOMAIN ROBOT_DIR RATE QOS MAX_CLOUDS STAMP_BASE_S
+  PublisherProcess(int domain, const std::filesystem::path& robot_dir, double rate, const std::string& qos,
+                   long max_clouds, double stamp_base_s, const std::filesystem::path& out)
+      : CycloneProcess("cyclone_ros2_publisher",
+                       {std::to_string(domain), robot_dir.string(), std::to_string(rate), qos,
+                        std::to_string(max_clouds), std::to_string(stamp_base_s)},
+                       out) {}
 };
 
 }  // namespace sgraphs::test

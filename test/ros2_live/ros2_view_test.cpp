@@ -1,0 +1,160 @@
+// The agent's ROS 2 views (ros2.enabled) as RViz 2 would read them, by another vendor
+// (cyclone_ros2_reader: Cyclone DDS, its own idlc types, RViz's default reliable volatile
+// reader, the ROS 2 type names): construction_site robot a replayed as fast as possible. The
+// last MarkerArray holds map.json's rooms (a CUBE and a label each, centres within 1 cm), the
+// walls as a line list, all in frame "a/map" after a DELETEALL; the last Path is
+// trajectory.tum (same count, last pose within 1 cm). The fleet's figures are those of the same
+// run without the views. Domains 140 and 141.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "test/ros2_live/publisher_process.hpp"
+#include "test/support/agent_process.hpp"
+
+namespace sgraphs::test {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using namespace std::chrono_literals;
+
+constexpr int kDomainOn = 140;
+constexpr int kDomainOff = 141;
+constexpr int kCube = 1, kLineList = 5, kText = 9, kDeleteAll = 3;  // visualization_msgs/Marker
+
+Json readJson(const fs::path& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << path;
+  return in ? Json::parse(in) : Json::object();
+}
+
+Eigen::Vector3d vec(const Json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+
+// The poses of a TUM file: stamp, x, y, z (comment lines skipped).
+std::vector<std::array<double, 4>> readTum(const fs::path& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << path;
+  std::vector<std::array<double, 4>> poses;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::array<double, 4> p{};
+    if (fields >> p[0] >> p[1] >> p[2] >> p[3]) poses.push_back(p);
+  }
+  return poses;
+}
+
+const std::vector<std::string> kRun = {"input.type=sim", "input.scenario=construction_site", "input.robot=a",
+                                       "input.seed=1", "input.rate=0", "agent.linger_s=0", "agent.stats_period_s=1"};
+
+TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
+  const fs::path dir = testDir("ros2-view");
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() { fs::remove_all(dir); }
+  } cleanup{dir};
+
+  CycloneProcess reader("cyclone_ros2_reader", {std::to_string(testDomain(kDomainOn)), "a", "300", "volatile"},
+                        dir / "reader.json");
+  std::this_thread::sleep_for(500ms);  // its readers exist before the agent's first map
+  {
+    auto sets = kRun;
+    sets.push_back("ros2.enabled=true");
+    AgentProcess agent("a", dir / "on", kDomainOn, sets);
+    ASSERT_EQ(agent.wait(300s), 0) << "the agent did not end";
+  }
+  ASSERT_EQ(reader.wait(60s), 0) << reader.output();
+  const Json read = Json::parse(reader.output());
+  const Json map = readJson(dir / "on" / "a" / "map.json");
+  ASSERT_EQ(read["matched"], 1) << "the reader never matched the agent's writers";
+  ASSERT_TRUE(read["map"].is_object()) << "no MarkerArray read";
+  ASSERT_TRUE(read["path"].is_object()) << "no Path read";
+  std::cout << "read " << read["maps"] << " maps and " << read["paths"] << " paths; namespaces "
+            << read["map"]["namespaces"].dump() << '\n';
+
+  // The map: DELETEALL first, then a CUBE and a label per room of map.json, one line list.
+  const Json& markers = read["map"]["markers"];
+  ASSERT_FALSE(markers.empty());
+  EXPECT_EQ(markers[0]["action"], kDeleteAll);
+  std::map<int, const Json*> cubes, labels;
+  const Json* walls = nullptr;
+  for (const Json& m : markers) {
+    EXPECT_EQ(m["frame_id"], "a/map") << m.dump();
+    if (m["ns"] == "a/rooms" && m["type"] == kCube) cubes[m["id"].get<int>()] = &m;
+    if (m["ns"] == "a/labels" && m["type"] == kText) labels[m["id"].get<int>()] = &m;
+    if (m["ns"] == "a/walls" && m["type"] == kLineList) walls = &m;
+  }
+  ASSERT_FALSE(map["rooms"].empty());
+  EXPECT_EQ(cubes.size(), map["rooms"].size());
+  EXPECT_EQ(labels.size(), map["rooms"].size());
+  for (const Json& room : map["rooms"]) {
+    const int id = room["id"].get<int>();
+    SCOPED_TRACE("room " + std::to_string(id));
+    ASSERT_EQ(cubes.count(id), 1u) << "no CUBE of it";
+    const Json& cube = *cubes.at(id);
+    const Eigen::Vector3d centre = vec(room["centre"]);
+    const Eigen::Vector3d drawn = vec(cube["position"]);
+    if (room["kind"] == "four_wall") {
+      EXPECT_LT((drawn - centre).norm(), 0.01) << "drawn at " << drawn.transpose() << ", map " << centre.transpose();
+    } else {
+      // A corridor is drawn over its walls' extent: its centre moves along its axis only.
+      const Json& q = cube["orientation"];
+      const double yaw = 2.0 * std::atan2(q[2].get<double>(), q[3].get<double>());
+      const Eigen::Vector3d across(-std::sin(yaw), std::cos(yaw), 0.0);
+      EXPECT_LT(std::abs(across.dot(drawn - centre)), 0.01) << "drawn at " << drawn.transpose();
+      EXPECT_NEAR(drawn.z(), centre.z(), 0.01);
+    }
+    ASSERT_EQ(labels.count(id), 1u) << "no label of it";
+    EXPECT_NE((*labels.at(id))["text"].get<std::string>().find(std::to_string(id)), std::string::npos);
+  }
+  ASSERT_NE(walls, nullptr) << "no line list of a's walls";
+  EXPECT_GT((*walls)["points"].get<int>(), 0);
+  EXPECT_EQ((*walls)["points"].get<int>() % 8, 0) << "not whole wall outlines";
+
+  // The path: trajectory.tum, as written at the end (the view's last publication is after it).
+  const Json& path = read["path"];
+  const auto tum = readTum(dir / "on" / "a" / "trajectory.tum");
+  ASSERT_FALSE(tum.empty());
+  EXPECT_EQ(path["frame_id"], "a/map");
+  EXPECT_TRUE(path["pose_frames_ok"].get<bool>());
+  EXPECT_EQ(path["poses"].get<std::size_t>(), tum.size());
+  const Eigen::Vector3d last(path["last"][0].get<double>(), path["last"][1].get<double>(), path["last"][2].get<double>());
+  const Eigen::Vector3d tum_last(tum.back()[1], tum.back()[2], tum.back()[3]);
+  EXPECT_LT((last - tum_last).norm(), 0.01) << "path ends at " << last.transpose() << ", trajectory.tum at "
+                                            << tum_last.transpose();
+  EXPECT_NEAR(path["last_stamp"].get<double>(), tum.back()[0], 1e-3);
+
+  // Without the views: the same fleet figures (the views have a participant of their own).
+  {
+    AgentProcess agent("a", dir / "off", kDomainOff, kRun);
+    ASSERT_EQ(agent.wait(300s), 0) << "the agent without views did not end";
+  }
+  const Json on = readJson(dir / "on" / "a" / "stats.json");
+  const Json off = readJson(dir / "off" / "a" / "stats.json");
+  EXPECT_EQ(on["bytes_sent"], off["bytes_sent"]);
+  EXPECT_EQ(on["bytes_received"], off["bytes_received"]);
+  ASSERT_EQ(on["topics"].size(), off["topics"].size());
+  for (const auto& [topic, figures] : off["topics"].items()) {
+    SCOPED_TRACE(topic);
+    ASSERT_TRUE(on["topics"].contains(topic));
+    EXPECT_EQ(on["topics"][topic]["bytes_sent"], figures["bytes_sent"]);
+    EXPECT_EQ(on["topics"][topic]["samples_received"], figures["samples_received"]);
+    // Status goes out once per status period: its count follows the run's duration.
+    if (topic != "sgraphs/status") EXPECT_EQ(on["topics"][topic]["samples_sent"], figures["samples_sent"]);
+  }
+  EXPECT_EQ(readJson(dir / "off" / "a" / "map.json")["rooms"].size(), map["rooms"].size());
+}
+
+}  // namespace
+}  // namespace sgraphs::test
