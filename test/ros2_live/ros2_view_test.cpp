@@ -18,6 +18,8 @@
 #include <sstream>
 #include <thread>
 
+#include <Eigen/Core>
+
 #include "test/ros2_live/publisher_process.hpp"
 #include "test/support/agent_process.hpp"
 
@@ -69,10 +71,14 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
                         dir / "reader.json");
   std::this_thread::sleep_for(500ms);  // its readers exist before the agent's first map
   {
+    // A bare peer b takes what a sends on the fleet's topics, so that there are bytes to compare.
+    AgentProcess peer("b", dir / "on", kDomainOn, {});
+    ASSERT_TRUE(eventually(20s, [&] { return peer.read("stats.json").has_value(); })) << "b did not start";
     auto sets = kRun;
     sets.push_back("ros2.enabled=true");
     AgentProcess agent("a", dir / "on", kDomainOn, sets);
     ASSERT_EQ(agent.wait(300s), 0) << "the agent did not end";
+    peer.stop();
   }
   ASSERT_EQ(reader.wait(60s), 0) << reader.output();
   const Json read = Json::parse(reader.output());
@@ -137,22 +143,29 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
 
   // Without the views: the same fleet figures (the views have a participant of their own).
   {
+    AgentProcess peer("b", dir / "off", kDomainOff, {});
+    ASSERT_TRUE(eventually(20s, [&] { return peer.read("stats.json").has_value(); })) << "b did not start";
     AgentProcess agent("a", dir / "off", kDomainOff, kRun);
     ASSERT_EQ(agent.wait(300s), 0) << "the agent without views did not end";
+    peer.stop();
   }
   const Json on = readJson(dir / "on" / "a" / "stats.json");
   const Json off = readJson(dir / "off" / "a" / "stats.json");
-  EXPECT_EQ(on["bytes_sent"], off["bytes_sent"]);
-  EXPECT_EQ(on["bytes_received"], off["bytes_received"]);
   ASSERT_EQ(on["topics"].size(), off["topics"].size());
+  std::uint64_t map_bytes = 0;
   for (const auto& [topic, figures] : off["topics"].items()) {
+    // Status goes out once per status period, to a and from b: its figures follow the runs'
+    // durations. Every other topic carries the map, the same in both runs.
+    if (topic == "sgraphs/status") continue;
     SCOPED_TRACE(topic);
     ASSERT_TRUE(on["topics"].contains(topic));
-    EXPECT_EQ(on["topics"][topic]["bytes_sent"], figures["bytes_sent"]);
-    EXPECT_EQ(on["topics"][topic]["samples_received"], figures["samples_received"]);
-    // Status goes out once per status period: its count follows the run's duration.
-    if (topic != "sgraphs/status") EXPECT_EQ(on["topics"][topic]["samples_sent"], figures["samples_sent"]);
+    for (const char* figure : {"samples_sent", "bytes_sent", "samples_received", "bytes_received"}) {
+      EXPECT_EQ(on["topics"][topic][figure], figures[figure]) << figure;
+    }
+    map_bytes += figures["bytes_sent"].get<std::uint64_t>();
   }
+  EXPECT_GT(map_bytes, 0u) << "a sent b nothing: no figures to compare";
+  std::cout << "a sent b " << map_bytes << " bytes of its map, with and without the views\n";
   EXPECT_EQ(readJson(dir / "off" / "a" / "map.json")["rooms"].size(), map["rooms"].size());
 }
 
