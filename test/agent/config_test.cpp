@@ -173,6 +173,12 @@ TEST(Config, Ros2InputKeysAreChecked) {
   EXPECT_EQ(mustFail({}, {"input.ros2_idle_s=0"}), "input.ros2_idle_s: must be > 0");
 }
 
+TEST(Config, Ros2ViewKeysAreChecked) {
+  EXPECT_EQ(mustFail({}, {"ros2.domain_id=-2"}), "ros2.domain_id: must be in [-1, 232]");
+  EXPECT_EQ(mustFail({}, {"ros2.period_s=0"}), "ros2.period_s: must be > 0");
+  EXPECT_EQ(mustFail({}, {"ros2.enabled=sometimes"}), "--set ros2.enabled: expected a boolean, got 'sometimes'");
+}
+
 TEST(Config, MalformedInputIsAnError) {
   EXPECT_NE(mustFail({"dds: [unclosed"}).find("YAML error at line 1"), std::string::npos);
   EXPECT_EQ(mustFail({}, {"dds.domain_id"}), "--set dds.domain_id: expected key=value");
