@@ -1,6 +1,6 @@
 // The agent's ROS 2 views (ros2.enabled) as RViz 2 would read them, by another vendor
 // (cyclone_ros2_reader: Cyclone DDS, its own idlc types, RViz's default reliable volatile
-// reader, the ROS 2 type names): construction_site robot a replayed as fast as possible. The
+// reader, the ROS 2 type names): construction_site robot a replayed at 100x real time. The
 // last MarkerArray holds map.json's rooms (a CUBE and a label each, centres within 1 cm), the
 // walls as a line list, all in frame "a/map" after a DELETEALL; the last Path is
 // trajectory.tum (same count, last pose within 1 cm). The fleet's figures are those of the same
@@ -57,8 +57,15 @@ std::vector<std::array<double, 4>> readTum(const fs::path& path) {
   return poses;
 }
 
-const std::vector<std::string> kRun = {"input.type=sim", "input.scenario=construction_site", "input.robot=a",
-                                       "input.seed=1", "input.rate=0", "agent.linger_s=0", "agent.stats_period_s=1"};
+// Robot a replayed at 100x real time from kStartDelayS after now: by then the bare peer b has
+// matched a's writers, so that every sample a sends is counted as sent to b in both runs.
+constexpr double kStartDelayS = 3.0;
+
+std::vector<std::string> runOfA(bool views) {
+  return {"input.type=sim", "input.scenario=construction_site", "input.robot=a", "input.seed=1", "input.rate=100",
+          "input.start_unix_s=" + std::to_string(unixNow() + kStartDelayS), "agent.linger_s=0",
+          "agent.stats_period_s=1", std::string("ros2.enabled=") + (views ? "true" : "false")};
+}
 
 TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
   const fs::path dir = testDir("ros2-view");
@@ -74,9 +81,7 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
     // A bare peer b takes what a sends on the fleet's topics, so that there are bytes to compare.
     AgentProcess peer("b", dir / "on", kDomainOn, {});
     ASSERT_TRUE(eventually(20s, [&] { return peer.read("stats.json").has_value(); })) << "b did not start";
-    auto sets = kRun;
-    sets.push_back("ros2.enabled=true");
-    AgentProcess agent("a", dir / "on", kDomainOn, sets);
+    AgentProcess agent("a", dir / "on", kDomainOn, runOfA(true));
     ASSERT_EQ(agent.wait(300s), 0) << "the agent did not end";
     peer.stop();
   }
@@ -145,7 +150,7 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
   {
     AgentProcess peer("b", dir / "off", kDomainOff, {});
     ASSERT_TRUE(eventually(20s, [&] { return peer.read("stats.json").has_value(); })) << "b did not start";
-    AgentProcess agent("a", dir / "off", kDomainOff, kRun);
+    AgentProcess agent("a", dir / "off", kDomainOff, runOfA(false));
     ASSERT_EQ(agent.wait(300s), 0) << "the agent without views did not end";
     peer.stop();
   }
