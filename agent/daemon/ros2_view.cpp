@@ -25,13 +25,17 @@ using eprosima::fastrtps::types::ReturnCode_t;
 namespace {
 
 // Reliable, transient local, keep last 1; samples may be larger than the generated types'
-// preallocation assumes (a long path), hence the reallocating history.
+// preallocation assumes (a long path), hence the reallocating history. A reader that joins late
+// gets the last sample at once when it knows us already; when our data came before it knew our
+// writer (another vendor may drop that), on its answer to our next heartbeat: every second,
+// not Fast DDS's default 3 s.
 fdds::DataWriterQos viewWriterQos() {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = 1;
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(1.0);
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
 }

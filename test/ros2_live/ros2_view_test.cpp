@@ -174,5 +174,47 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
   EXPECT_EQ(readJson(dir / "off" / "a" / "map.json")["rooms"].size(), map["rooms"].size());
 }
 
+// A reader that joins late gets the last map written when it asks for transient local, and
+// nothing when volatile. With ros2.period_s far longer than the run, the only map and path
+// written before the agent stops are the first ones (after its first frame, with a keyframe or
+// so of the trajectory.tum written at the end). Domain 142.
+TEST(Ros2View, ALateTransientLocalReaderGetsTheLastMap) {
+  const fs::path dir = testDir("ros2-view-late");
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() { fs::remove_all(dir); }
+  } cleanup{dir};
+  const int domain = testDomain(142);
+  AgentProcess agent("a", dir, 142,
+                     {"input.type=sim", "input.scenario=construction_site", "input.robot=a", "input.rate=0",
+                      "agent.linger_s=60", "agent.stats_period_s=0.5", "ros2.enabled=true", "ros2.period_s=1000"});
+  ASSERT_TRUE(eventually(120s, [&] {
+    const auto stats = agent.read("stats.json");
+    return stats && stats->value("input_ended", false);
+  })) << "a's input did not end";
+  // A few of the writer's heartbeat periods: the historical sample may come on the answer to one.
+  CycloneProcess late("cyclone_ros2_reader", {std::to_string(domain), "a", "6", "transient_local"}, dir / "late.json");
+  CycloneProcess live("cyclone_ros2_reader", {std::to_string(domain), "a", "6", "volatile"}, dir / "live.json");
+  ASSERT_EQ(late.wait(30s), 0) << late.output();
+  ASSERT_EQ(live.wait(30s), 0) << live.output();
+  EXPECT_EQ(agent.stop(), 0);
+  const Json tl = Json::parse(late.output());
+  const Json vol = Json::parse(live.output());
+  EXPECT_EQ(tl["matched"], 1);
+  EXPECT_EQ(vol["matched"], 1);
+  EXPECT_EQ(tl["maps"], 1) << "the transient local reader did not get the map written before it joined";
+  EXPECT_EQ(tl["paths"], 1);
+  ASSERT_TRUE(tl["map"].is_object());
+  ASSERT_FALSE(tl["map"]["markers"].empty());
+  EXPECT_EQ(tl["map"]["markers"][0]["action"], kDeleteAll);
+  ASSERT_TRUE(tl["path"].is_object());
+  EXPECT_EQ(tl["path"]["frame_id"], "a/map");
+  const auto tum = readTum(dir / "a" / "trajectory.tum");
+  EXPECT_GT(tum.size(), 10u);
+  EXPECT_LE(tl["path"]["poses"].get<std::size_t>(), 2u) << "not the first path: " << tum.size() << " poses at the end";
+  EXPECT_EQ(vol["maps"], 0) << "a volatile reader got a map written before it joined";
+  EXPECT_EQ(vol["paths"], 0);
+}
+
 }  // namespace
 }  // namespace sgraphs::test
