@@ -177,9 +177,9 @@ void Daemon::run(const std::atomic<bool>& stop) {
   }
   publishStatus("stopping");
   saveState();
+  publishViews();  // the final map: counted in the stats written next
   writeOutputs();
   if (session_) session_->writeOutputs();  // the final map and alignments
-  publishViews();
 }
 
 void Daemon::publishViews() {
@@ -388,6 +388,10 @@ void Daemon::writeOutputs() const {
                       {"save_failures", state_save_failures_},
                       {"bytes", state_store_->lastStateBytes()},
                       {"saved_unix_s", state_saved_unix_s_}};
+  }
+  if (ros2_view_) {
+    const Ros2ViewCounters views = ros2_view_->counters();
+    stats["ros2_view"] = {{"published", views.published}, {"failed", views.failed}, {"readers", views.readers}};
   }
   stats["security"] = {{"enabled", config_.security.enabled},
                        {"refused_participants", transport_->refusedParticipants()}};

@@ -81,7 +81,6 @@ class ViewWriter : public fdds::DataWriterListener {
   }
 
   std::uint64_t readers() const { return readers_.load(); }
-  const std::string& topicName() const { return topic_name_; }
 
  private:
   std::string topic_name_;
@@ -123,9 +122,6 @@ class Ros2View::Impl {
 
   Ros2ViewCounters counters() const { return {published_.load(), failed_.load(), map_.readers() + path_.readers()}; }
 
-  const std::string& mapTopic() const { return map_topic_; }
-  const std::string& pathTopic() const { return path_topic_; }
-
  private:
   std::string agent_;
   std::string map_topic_, path_topic_;
@@ -141,7 +137,5 @@ Ros2View::~Ros2View() = default;
 
 bool Ros2View::publish(const viz::Scene& scene) { return impl_->publish(scene); }
 Ros2ViewCounters Ros2View::counters() const { return impl_->counters(); }
-const std::string& Ros2View::mapTopic() const { return impl_->mapTopic(); }
-const std::string& Ros2View::pathTopic() const { return impl_->pathTopic(); }
 
 }  // namespace sgraphs::agent

@@ -42,8 +42,6 @@ class Ros2View {
   // The scene's markers, and the trajectory of this agent. False if a write failed (counted).
   bool publish(const viz::Scene& scene);
   Ros2ViewCounters counters() const;
-  const std::string& mapTopic() const;
-  const std::string& pathTopic() const;
 
  private:
   class Impl;

@@ -146,6 +146,11 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
                                             << tum_last.transpose();
   EXPECT_NEAR(path["last_stamp"].get<double>(), tum.back()[0], 1e-3);
 
+  // The view's own figures: every map and path written (a pair at least per map read), none failed.
+  const Json views = readJson(dir / "on" / "a" / "stats.json")["ros2_view"];
+  EXPECT_EQ(views["failed"], 0);
+  EXPECT_GE(views["published"].get<int>(), 2 * read["maps"].get<int>());
+
   // Without the views: the same fleet figures (the views have a participant of their own).
   {
     AgentProcess peer("b", dir / "off", kDomainOff, {});
