@@ -77,6 +77,7 @@ struct Ros2Section {
 
 struct OutputSection {
   std::string dir = "out/agent";  // created if missing
+  bool mcap = true;               // record the map into <dir>/map.mcap (Foxglove)
 };
 
 struct LogSection {

@@ -47,7 +47,7 @@ class Session : public Inbox {
   // After the input: final optimisation, last publication, outputs in output.dir.
   void finish();
   void writeOutputs() const;
-  // What writeOutputs writes and the views draw (sceneOfMap); points into this session.
+  // The map and what the output files report, as of now (points into the session).
   SessionOutputs outputs() const;
 
   // Everything needed to go on after a restart (agent_state.hpp).
