@@ -69,7 +69,9 @@ rviz::Marker_ marker(const viz::Scene& scene, const std::string& ns, int id, int
   return m;
 }
 
-double extent(double size_m) { return std::isfinite(size_m) ? std::max(size_m, kMinExtentM) : kMinExtentM; }
+double extent(double size_m) {
+  return std::isfinite(size_m) ? std::max(size_m, kMinExtentM) : kMinExtentM;
+}
 
 void addRoom(const viz::Scene& scene, const viz::SceneRoom& room, rviz::MarkerArray_& array) {
   const Eigen::Quaterniond yaw(Eigen::AngleAxisd(room.yaw_rad, Eigen::Vector3d::UnitZ()));
@@ -80,7 +82,8 @@ void addRoom(const viz::Scene& scene, const viz::SceneRoom& room, rviz::MarkerAr
   array.markers_().push_back(std::move(cube));
 
   rviz::Marker_ label = marker(scene, room.agent + "/labels", room.id, kinds::TEXT_VIEW_FACING_);
-  label.pose_(pose(room.centre + Eigen::Vector3d(0.0, 0.0, kLabelRiseM), Eigen::Quaterniond::Identity()));
+  label.pose_(
+      pose(room.centre + Eigen::Vector3d(0.0, 0.0, kLabelRiseM), Eigen::Quaterniond::Identity()));
   label.scale_(scale(0.0, 0.0, kLabelHeightM));  // RViz reads only z: the text height
   label.color_(colour(viz::Rgba{1.0f, 1.0f, 1.0f, 1.0f}, 1.0f));
   label.text_(room.agent + " room " + std::to_string(room.id));
@@ -89,7 +92,9 @@ void addRoom(const viz::Scene& scene, const viz::SceneRoom& room, rviz::MarkerAr
 
 // The outline of a wall as line-list point pairs: floor edge, top edge, both vertical ends.
 void addWallOutline(const viz::SceneWall& wall, std::vector<geo::Point_>& points) {
-  const auto at = [](const Eigen::Vector3d& p, double z) { return point(Eigen::Vector3d(p.x(), p.y(), z)); };
+  const auto at = [](const Eigen::Vector3d& p, double z) {
+    return point(Eigen::Vector3d(p.x(), p.y(), z));
+  };
   points.push_back(at(wall.a, wall.z_min_m));
   points.push_back(at(wall.b, wall.z_min_m));
   points.push_back(at(wall.a, wall.z_max_m));
@@ -144,7 +149,8 @@ nav_msgs::msg::dds_::Path_ ros2Path(const viz::Scene& scene, const std::string& 
     for (const auto& [stamp_s, T_frame_base] : trajectory.poses) {
       geo::PoseStamped_ stamped;
       stamped.header_(header(scene, stamp_s));
-      stamped.pose_(pose(T_frame_base.translation(), Eigen::Quaterniond(T_frame_base.rotation()).normalized()));
+      stamped.pose_(pose(T_frame_base.translation(),
+                         Eigen::Quaterniond(T_frame_base.rotation()).normalized()));
       path.poses_().push_back(std::move(stamped));
     }
   }

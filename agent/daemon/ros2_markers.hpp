@@ -19,12 +19,12 @@
 
 namespace sgraphs::agent {
 
-inline constexpr double kRoomSlabM = 0.05;     // height of a room's cube (m)
-inline constexpr double kMinExtentM = 0.10;    // a room extent below this is drawn this wide (m)
-inline constexpr double kLabelRiseM = 0.5;     // a label's height above the room's centre (m)
-inline constexpr double kLabelHeightM = 0.4;   // text height (m)
-inline constexpr double kWallLineM = 0.05;     // wall line width (m)
-inline constexpr float kRoomAlpha = 0.35f;     // rooms are translucent: walls show through
+inline constexpr double kRoomSlabM = 0.05;    // height of a room's cube (m)
+inline constexpr double kMinExtentM = 0.10;   // a room extent below this is drawn this wide (m)
+inline constexpr double kLabelRiseM = 0.5;    // a label's height above the room's centre (m)
+inline constexpr double kLabelHeightM = 0.4;  // text height (m)
+inline constexpr double kWallLineM = 0.05;    // wall line width (m)
+inline constexpr float kRoomAlpha = 0.35f;    // rooms are translucent: walls show through
 
 // Robot time (s) as a ROS 2 time; negative or not finite is 0.
 builtin_interfaces::msg::dds_::Time_ rosTime(double seconds);

@@ -1,13 +1,12 @@
 #include "agent/daemon/ros2_view.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <atomic>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-
-#include <spdlog/spdlog.h>
-
-#include <atomic>
 #include <stdexcept>
 
 #include "agent/daemon/ros2_markers.hpp"
@@ -36,7 +35,8 @@ fdds::DataWriterQos viewWriterQos() {
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = 1;
   qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(1.0);
-  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
 }
 
@@ -45,7 +45,8 @@ std::string viewTopic(const std::string& agent, const std::string& what) {
   try {
     return input::ros::ros2DdsTopic("/sgraphs/" + agent + "/" + what, "agent.name");
   } catch (const input::InputError& e) {
-    throw std::runtime_error(std::string("ros2.enabled: ") + e.what() + "; ROS 2 names allow letters, digits and _");
+    throw std::runtime_error(std::string("ros2.enabled: ") + e.what() +
+                             "; ROS 2 names allow letters, digits and _");
   }
 }
 
@@ -53,11 +54,14 @@ std::string viewTopic(const std::string& agent, const std::string& what) {
 template <class PubSubType>
 class ViewWriter : public fdds::DataWriterListener {
  public:
-  ViewWriter(dds::Participant& participant, const std::string& topic_name) : topic_name_(topic_name) {
-    fdds::Topic* topic = participant.topic(topic_name, fdds::TypeSupport(new dds::SampleType<PubSubType>()));
+  ViewWriter(dds::Participant& participant, const std::string& topic_name)
+      : topic_name_(topic_name) {
+    fdds::Topic* topic =
+        participant.topic(topic_name, fdds::TypeSupport(new dds::SampleType<PubSubType>()));
     publisher_ = participant.publisher();
     writer_ = publisher_->create_datawriter(topic, viewWriterQos(), this);
-    if (writer_ == nullptr) throw std::runtime_error("ros2.enabled: cannot create a DDS writer of " + topic_name);
+    if (writer_ == nullptr)
+      throw std::runtime_error("ros2.enabled: cannot create a DDS writer of " + topic_name);
   }
   ~ViewWriter() override {
     writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kRos2FlushS));
@@ -69,15 +73,21 @@ class ViewWriter : public fdds::DataWriterListener {
 
   bool write(void* sample) { return writer_->write(sample); }
 
-  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override {
+  void on_publication_matched(fdds::DataWriter*,
+                              const fdds::PublicationMatchedStatus& status) override {
     readers_ = static_cast<std::uint64_t>(std::max(status.current_count, 0));
-    if (status.current_count_change > 0) spdlog::info("ROS 2 view: a reader of {} matched", topic_name_);
-    if (status.current_count_change < 0) spdlog::info("ROS 2 view: a reader of {} left", topic_name_);
+    if (status.current_count_change > 0)
+      spdlog::info("ROS 2 view: a reader of {} matched", topic_name_);
+    if (status.current_count_change < 0)
+      spdlog::info("ROS 2 view: a reader of {} left", topic_name_);
   }
 
-  void on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus&) override {
-    spdlog::warn("ROS 2 view: a reader of {} does not match: it asks for a QoS beyond reliable, transient local",
-                 topic_name_);
+  void on_offered_incompatible_qos(fdds::DataWriter*,
+                                   const fdds::OfferedIncompatibleQosStatus&) override {
+    spdlog::warn(
+        "ROS 2 view: a reader of {} does not match: it asks for a QoS beyond reliable, transient "
+        "local",
+        topic_name_);
   }
 
   std::uint64_t readers() const { return readers_.load(); }
@@ -115,12 +125,15 @@ class Ros2View::Impl {
       ok = ok && written;
     }
     if (!ok && (failed_ == 1 || failed_ % 100 == 0)) {
-      spdlog::warn("ROS 2 view: a write of {} or {} failed ({} so far)", map_topic_, path_topic_, failed_.load());
+      spdlog::warn("ROS 2 view: a write of {} or {} failed ({} so far)", map_topic_, path_topic_,
+                   failed_.load());
     }
     return ok;
   }
 
-  Ros2ViewCounters counters() const { return {published_.load(), failed_.load(), map_.readers() + path_.readers()}; }
+  Ros2ViewCounters counters() const {
+    return {published_.load(), failed_.load(), map_.readers() + path_.readers()};
+  }
 
  private:
   std::string agent_;
@@ -132,7 +145,8 @@ class Ros2View::Impl {
   PathWriter path_;
 };
 
-Ros2View::Ros2View(const dds::DdsConfig& dds, const std::string& agent) : impl_(std::make_unique<Impl>(dds, agent)) {}
+Ros2View::Ros2View(const dds::DdsConfig& dds, const std::string& agent)
+    : impl_(std::make_unique<Impl>(dds, agent)) {}
 Ros2View::~Ros2View() = default;
 
 bool Ros2View::publish(const viz::Scene& scene) { return impl_->publish(scene); }

@@ -12,23 +12,28 @@
  *    "path": {"frame_id", "stamp", "poses", "length_m", "last": [x y z qx qy qz qw],
  *             "last_stamp", "pose_frames_ok"} | null}
  * Cyclone is kept on loopback by the caller (CYCLONEDDS_URI). */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <math.h>
 
 #include "dds/dds.h"
 #include "ros2_messages.h"
 
-static double seconds_of(builtin_interfaces_msg_dds__Time_ t) { return (double)t.sec_ + 1e-9 * (double)t.nanosec_; }
+static double seconds_of(builtin_interfaces_msg_dds__Time_ t) {
+  return (double)t.sec_ + 1e-9 * (double)t.nanosec_;
+}
 
 /* A JSON string of `text`: quotes, backslashes and control characters escaped. */
 static void put_string(FILE* out, const char* text) {
   fputc('"', out);
   for (const char* c = text != NULL ? text : ""; *c != '\0'; ++c) {
-    if (*c == '"' || *c == '\\') fprintf(out, "\\%c", *c);
-    else if ((unsigned char)*c < 0x20) fprintf(out, "\\u%04x", (unsigned)*c);
-    else fputc(*c, out);
+    if (*c == '"' || *c == '\\')
+      fprintf(out, "\\%c", *c);
+    else if ((unsigned char)*c < 0x20)
+      fprintf(out, "\\u%04x", (unsigned)*c);
+    else
+      fputc(*c, out);
   }
   fputc('"', out);
 }
@@ -43,14 +48,20 @@ static char* map_json(const visualization_msgs_msg_dds__MarkerArray_* array) {
     const visualization_msgs_msg_dds__Marker_* m = &array->markers_._buffer[i];
     fprintf(out, "%s\n  {\"ns\": ", i == 0 ? "" : ",");
     put_string(out, m->ns_);
-    fprintf(out, ", \"id\": %d, \"type\": %d, \"action\": %d, \"frame_id\": ", m->id_, m->type_, m->action_);
+    fprintf(out, ", \"id\": %d, \"type\": %d, \"action\": %d, \"frame_id\": ", m->id_, m->type_,
+            m->action_);
     put_string(out, m->header_.frame_id_);
-    fprintf(out, ", \"stamp\": %.9f, \"position\": [%.6f, %.6f, %.6f], \"orientation\": [%.6f, %.6f, %.6f, %.6f]",
-            seconds_of(m->header_.stamp_), m->pose_.position_.x_, m->pose_.position_.y_, m->pose_.position_.z_,
-            m->pose_.orientation_.x_, m->pose_.orientation_.y_, m->pose_.orientation_.z_, m->pose_.orientation_.w_);
-    fprintf(out, ", \"scale\": [%.6f, %.6f, %.6f], \"color\": [%.4f, %.4f, %.4f, %.4f], \"points\": %u, \"text\": ",
-            m->scale_.x_, m->scale_.y_, m->scale_.z_, m->color_.r_, m->color_.g_, m->color_.b_, m->color_.a_,
-            m->points_._length);
+    fprintf(out,
+            ", \"stamp\": %.9f, \"position\": [%.6f, %.6f, %.6f], \"orientation\": [%.6f, %.6f, "
+            "%.6f, %.6f]",
+            seconds_of(m->header_.stamp_), m->pose_.position_.x_, m->pose_.position_.y_,
+            m->pose_.position_.z_, m->pose_.orientation_.x_, m->pose_.orientation_.y_,
+            m->pose_.orientation_.z_, m->pose_.orientation_.w_);
+    fprintf(out,
+            ", \"scale\": [%.6f, %.6f, %.6f], \"color\": [%.4f, %.4f, %.4f, %.4f], \"points\": %u, "
+            "\"text\": ",
+            m->scale_.x_, m->scale_.y_, m->scale_.z_, m->color_.r_, m->color_.g_, m->color_.b_,
+            m->color_.a_, m->points_._length);
     put_string(out, m->text_);
     fputc('}', out);
   }
@@ -61,13 +72,15 @@ static char* map_json(const visualization_msgs_msg_dds__MarkerArray_* array) {
     const char* ns = array->markers_._buffer[i].ns_ != NULL ? array->markers_._buffer[i].ns_ : "";
     int seen = 0, count = 0;
     for (uint32_t j = 0; j < array->markers_._length && !seen; ++j) {
-      const char* other = array->markers_._buffer[j].ns_ != NULL ? array->markers_._buffer[j].ns_ : "";
+      const char* other =
+          array->markers_._buffer[j].ns_ != NULL ? array->markers_._buffer[j].ns_ : "";
       if (strcmp(ns, other) != 0) continue;
       if (j < i) seen = 1;
     }
     if (seen) continue;
     for (uint32_t j = i; j < array->markers_._length; ++j) {
-      const char* other = array->markers_._buffer[j].ns_ != NULL ? array->markers_._buffer[j].ns_ : "";
+      const char* other =
+          array->markers_._buffer[j].ns_ != NULL ? array->markers_._buffer[j].ns_ : "";
       count += strcmp(ns, other) == 0;
     }
     fprintf(out, "%s", first ? "" : ", ");
@@ -95,28 +108,31 @@ static char* path_json(const nav_msgs_msg_dds__Path_* path) {
     if (i == 0) continue;
     const geometry_msgs_msg_dds__Point_* a = &path->poses_._buffer[i - 1].pose_.position_;
     const geometry_msgs_msg_dds__Point_* b = &p->pose_.position_;
-    length_m += sqrt((b->x_ - a->x_) * (b->x_ - a->x_) + (b->y_ - a->y_) * (b->y_ - a->y_) + (b->z_ - a->z_) * (b->z_ - a->z_));
+    length_m += sqrt((b->x_ - a->x_) * (b->x_ - a->x_) + (b->y_ - a->y_) * (b->y_ - a->y_) +
+                     (b->z_ - a->z_) * (b->z_ - a->z_));
   }
   fprintf(out, "{\"frame_id\": ");
   put_string(out, path->header_.frame_id_);
-  fprintf(out, ", \"stamp\": %.9f, \"poses\": %u, \"length_m\": %.4f, \"pose_frames_ok\": %s", seconds_of(path->header_.stamp_),
-          n, length_m, frames_ok ? "true" : "false");
+  fprintf(out, ", \"stamp\": %.9f, \"poses\": %u, \"length_m\": %.4f, \"pose_frames_ok\": %s",
+          seconds_of(path->header_.stamp_), n, length_m, frames_ok ? "true" : "false");
   if (n > 0) {
     const geometry_msgs_msg_dds__PoseStamped_* p = &path->poses_._buffer[n - 1];
-    fprintf(out, ", \"last\": [%.6f, %.6f, %.6f, %.6f, %.6f, %.6f, %.6f], \"last_stamp\": %.9f", p->pose_.position_.x_,
-            p->pose_.position_.y_, p->pose_.position_.z_, p->pose_.orientation_.x_, p->pose_.orientation_.y_,
-            p->pose_.orientation_.z_, p->pose_.orientation_.w_, seconds_of(p->header_.stamp_));
+    fprintf(out, ", \"last\": [%.6f, %.6f, %.6f, %.6f, %.6f, %.6f, %.6f], \"last_stamp\": %.9f",
+            p->pose_.position_.x_, p->pose_.position_.y_, p->pose_.position_.z_,
+            p->pose_.orientation_.x_, p->pose_.orientation_.y_, p->pose_.orientation_.z_,
+            p->pose_.orientation_.w_, seconds_of(p->header_.stamp_));
   }
   fprintf(out, "}");
   fclose(out);
   return text;
 }
 
-static dds_entity_t reader_on(dds_entity_t participant, const char* name, const dds_topic_descriptor_t* desc,
-                              int transient_local) {
+static dds_entity_t reader_on(dds_entity_t participant, const char* name,
+                              const dds_topic_descriptor_t* desc, int transient_local) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(qos, transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_durability(qos,
+                      transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, transient_local ? 1 : 5);
   dds_entity_t topic = dds_create_topic(participant, desc, name, NULL, NULL);
   dds_entity_t reader = topic < 0 ? topic : dds_create_reader(participant, topic, qos, NULL);
@@ -130,7 +146,9 @@ static dds_entity_t reader_on(dds_entity_t participant, const char* name, const 
 
 static int writers(dds_entity_t reader) {
   dds_subscription_matched_status_t status;
-  return dds_get_subscription_matched_status(reader, &status) == DDS_RETCODE_OK ? (int)status.current_count : 0;
+  return dds_get_subscription_matched_status(reader, &status) == DDS_RETCODE_OK
+             ? (int)status.current_count
+             : 0;
 }
 
 int main(int argc, char** argv) {
@@ -151,8 +169,10 @@ int main(int argc, char** argv) {
   char map_topic[512], path_topic[512];
   snprintf(map_topic, sizeof map_topic, "rt/sgraphs/%s/map", agent);
   snprintf(path_topic, sizeof path_topic, "rt/sgraphs/%s/path", agent);
-  dds_entity_t maps = reader_on(participant, map_topic, &visualization_msgs_msg_dds__MarkerArray__desc, transient_local);
-  dds_entity_t paths = reader_on(participant, path_topic, &nav_msgs_msg_dds__Path__desc, transient_local);
+  dds_entity_t maps = reader_on(participant, map_topic,
+                                &visualization_msgs_msg_dds__MarkerArray__desc, transient_local);
+  dds_entity_t paths =
+      reader_on(participant, path_topic, &nav_msgs_msg_dds__Path__desc, transient_local);
 
   char* last_map = NULL;
   char* last_path = NULL;
@@ -185,8 +205,9 @@ int main(int argc, char** argv) {
     }
     if (!left) dds_sleepfor(DDS_MSECS(20));
   }
-  printf("{\"maps\": %ld, \"paths\": %ld, \"matched\": %d,\n\"map\": %s,\n\"path\": %s}\n", map_count, path_count, matched,
-         last_map != NULL ? last_map : "null", last_path != NULL ? last_path : "null");
+  printf("{\"maps\": %ld, \"paths\": %ld, \"matched\": %d,\n\"map\": %s,\n\"path\": %s}\n",
+         map_count, path_count, matched, last_map != NULL ? last_map : "null",
+         last_path != NULL ? last_path : "null");
   fflush(stdout);
   free(last_map);
   free(last_path);

@@ -2,13 +2,13 @@
 // per room, label and agent's walls where the scene puts them, in its frame and colours, the
 // path of one agent; and a MarkerArray longer than the generated types' default bound (100)
 // through the CDR serializer and back.
-#include <gtest/gtest.h>
+#include "agent/daemon/ros2_markers.hpp"
 
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "agent/daemon/ros2_markers.hpp"
 #include "idl/ros2/ros2_messagesPubSubTypes.h"
 
 namespace sgraphs::agent {
@@ -21,7 +21,8 @@ viz::Scene twoAgentScene() {
   scene.frame = viz::mapFrame("a");
   scene.stamp_s = 12.25;
   scene.rooms.push_back({"a", 3, 4, {1.0, 2.0, 0.1}, 4.0, 6.0, 0.0});
-  scene.rooms.push_back({"b", 7, 2, {-5.0, 0.5, 0.0}, 10.0, 0.0, M_PI / 2.0});  // no width: drawn kMinExtentM
+  scene.rooms.push_back(
+      {"b", 7, 2, {-5.0, 0.5, 0.0}, 10.0, 0.0, M_PI / 2.0});  // no width: drawn kMinExtentM
   scene.walls.push_back({"a", 11, {0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}, 0.0, 2.5});
   scene.walls.push_back({"a", 12, {4.0, 0.0, 0.0}, {4.0, 6.0, 0.0}, -0.5, 2.0});
   scene.walls.push_back({"b", 5, {-10.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.0, 3.0});
@@ -37,8 +38,8 @@ viz::Scene twoAgentScene() {
   return scene;
 }
 
-const visualization_msgs::msg::dds_::Marker_* find(const visualization_msgs::msg::dds_::MarkerArray_& array,
-                                                   const std::string& ns, int id) {
+const visualization_msgs::msg::dds_::Marker_* find(
+    const visualization_msgs::msg::dds_::MarkerArray_& array, const std::string& ns, int id) {
   for (const auto& m : array.markers_())
     if (m.ns_() == ns && m.id_() == id) return &m;
   return nullptr;
@@ -47,7 +48,8 @@ const visualization_msgs::msg::dds_::Marker_* find(const visualization_msgs::msg
 TEST(Ros2Markers, RoomsLabelsAndWallsOfEveryAgentAfterADeleteAll) {
   const viz::Scene scene = twoAgentScene();
   const auto array = ros2MarkerArray(scene);
-  ASSERT_EQ(array.markers_().size(), 1u + 2u * 2u + 2u);  // DELETEALL, 2 rooms and 2 labels, 2 line lists
+  ASSERT_EQ(array.markers_().size(),
+            1u + 2u * 2u + 2u);  // DELETEALL, 2 rooms and 2 labels, 2 line lists
   EXPECT_EQ(array.markers_()[0].action_(), kinds::DELETEALL_);
   for (const auto& m : array.markers_()) {
     EXPECT_EQ(m.header_().frame_id_(), "a/map");
@@ -127,8 +129,10 @@ TEST(Ros2Markers, RosTimeSplitsSecondsAndClampsBadStamps) {
 TEST(Ros2Markers, ArraysLongerThanTheDefaultBoundSurviveCdr) {
   viz::Scene scene;
   scene.frame = viz::mapFrame("a");
-  for (int i = 0; i < 150; ++i) scene.rooms.push_back({"a", i, 4, {0.1 * i, -0.2 * i, 0.0}, 3.0, 4.0, 0.0});
-  for (int i = 0; i < 40; ++i) scene.walls.push_back({"a", i, {0.0, 1.0 * i, 0.0}, {1.0, 1.0 * i, 0.0}, 0.0, 2.5});
+  for (int i = 0; i < 150; ++i)
+    scene.rooms.push_back({"a", i, 4, {0.1 * i, -0.2 * i, 0.0}, 3.0, 4.0, 0.0});
+  for (int i = 0; i < 40; ++i)
+    scene.walls.push_back({"a", i, {0.0, 1.0 * i, 0.0}, {1.0, 1.0 * i, 0.0}, 0.0, 2.5});
   auto array = ros2MarkerArray(scene);
   ASSERT_EQ(array.markers_().size(), 1u + 300u + 1u);
 

@@ -6,9 +6,9 @@
 // trajectory.tum (same count, last pose within 1 cm). The fleet's figures are those of the same
 // run without the views. Domains 140 and 141.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -17,8 +17,6 @@
 #include <map>
 #include <sstream>
 #include <thread>
-
-#include <Eigen/Core>
 
 #include "test/ros2_live/publisher_process.hpp"
 #include "test/support/agent_process.hpp"
@@ -40,7 +38,9 @@ Json readJson(const fs::path& path) {
   return in ? Json::parse(in) : Json::object();
 }
 
-Eigen::Vector3d vec(const Json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+Eigen::Vector3d vec(const Json& j) {
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
 
 // The poses of a TUM file: stamp, x, y, z (comment lines skipped).
 std::vector<std::array<double, 4>> readTum(const fs::path& path) {
@@ -62,9 +62,15 @@ std::vector<std::array<double, 4>> readTum(const fs::path& path) {
 constexpr double kStartDelayS = 3.0;
 
 std::vector<std::string> runOfA(bool views) {
-  return {"input.type=sim", "input.scenario=construction_site", "input.robot=a", "input.seed=1", "input.rate=100",
-          "input.start_unix_s=" + std::to_string(unixNow() + kStartDelayS), "agent.linger_s=0",
-          "agent.stats_period_s=1", std::string("ros2.enabled=") + (views ? "true" : "false")};
+  return {"input.type=sim",
+          "input.scenario=construction_site",
+          "input.robot=a",
+          "input.seed=1",
+          "input.rate=100",
+          "input.start_unix_s=" + std::to_string(unixNow() + kStartDelayS),
+          "agent.linger_s=0",
+          "agent.stats_period_s=1",
+          std::string("ros2.enabled=") + (views ? "true" : "false")};
 }
 
 TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
@@ -74,13 +80,15 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
     ~Cleanup() { fs::remove_all(dir); }
   } cleanup{dir};
 
-  CycloneProcess reader("cyclone_ros2_reader", {std::to_string(testDomain(kDomainOn)), "a", "300", "volatile"},
+  CycloneProcess reader("cyclone_ros2_reader",
+                        {std::to_string(testDomain(kDomainOn)), "a", "300", "volatile"},
                         dir / "reader.json");
   std::this_thread::sleep_for(500ms);  // its readers exist before the agent's first map
   {
     // A bare peer b takes what a sends on the fleet's topics, so that there are bytes to compare.
     AgentProcess peer("b", dir / "on", kDomainOn, {});
-    ASSERT_TRUE(eventually(20s, [&] { return peer.read("stats.json").has_value(); })) << "b did not start";
+    ASSERT_TRUE(eventually(20s, [&] { return peer.read("stats.json").has_value(); }))
+        << "b did not start";
     AgentProcess agent("a", dir / "on", kDomainOn, runOfA(true));
     ASSERT_EQ(agent.wait(300s), 0) << "the agent did not end";
     peer.stop();
@@ -117,7 +125,8 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
     const Eigen::Vector3d centre = vec(room["centre"]);
     const Eigen::Vector3d drawn = vec(cube["position"]);
     if (room["kind"] == "four_wall") {
-      EXPECT_LT((drawn - centre).norm(), 0.01) << "drawn at " << drawn.transpose() << ", map " << centre.transpose();
+      EXPECT_LT((drawn - centre).norm(), 0.01)
+          << "drawn at " << drawn.transpose() << ", map " << centre.transpose();
     } else {
       // A corridor is drawn over its walls' extent: its centre moves along its axis only.
       const Json& q = cube["orientation"];
@@ -127,7 +136,8 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
       EXPECT_NEAR(drawn.z(), centre.z(), 0.01);
     }
     ASSERT_EQ(labels.count(id), 1u) << "no label of it";
-    EXPECT_NE((*labels.at(id))["text"].get<std::string>().find(std::to_string(id)), std::string::npos);
+    EXPECT_NE((*labels.at(id))["text"].get<std::string>().find(std::to_string(id)),
+              std::string::npos);
   }
   ASSERT_NE(walls, nullptr) << "no line list of a's walls";
   EXPECT_GT((*walls)["points"].get<int>(), 0);
@@ -140,10 +150,11 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
   EXPECT_EQ(path["frame_id"], "a/map");
   EXPECT_TRUE(path["pose_frames_ok"].get<bool>());
   EXPECT_EQ(path["poses"].get<std::size_t>(), tum.size());
-  const Eigen::Vector3d last(path["last"][0].get<double>(), path["last"][1].get<double>(), path["last"][2].get<double>());
+  const Eigen::Vector3d last(path["last"][0].get<double>(), path["last"][1].get<double>(),
+                             path["last"][2].get<double>());
   const Eigen::Vector3d tum_last(tum.back()[1], tum.back()[2], tum.back()[3]);
-  EXPECT_LT((last - tum_last).norm(), 0.01) << "path ends at " << last.transpose() << ", trajectory.tum at "
-                                            << tum_last.transpose();
+  EXPECT_LT((last - tum_last).norm(), 0.01)
+      << "path ends at " << last.transpose() << ", trajectory.tum at " << tum_last.transpose();
   EXPECT_NEAR(path["last_stamp"].get<double>(), tum.back()[0], 1e-3);
 
   // The view's own figures: every map and path written (a pair at least per map read), none failed.
@@ -154,7 +165,8 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
   // Without the views: the same fleet figures (the views have a participant of their own).
   {
     AgentProcess peer("b", dir / "off", kDomainOff, {});
-    ASSERT_TRUE(eventually(20s, [&] { return peer.read("stats.json").has_value(); })) << "b did not start";
+    ASSERT_TRUE(eventually(20s, [&] { return peer.read("stats.json").has_value(); }))
+        << "b did not start";
     AgentProcess agent("a", dir / "off", kDomainOff, runOfA(false));
     ASSERT_EQ(agent.wait(300s), 0) << "the agent without views did not end";
     peer.stop();
@@ -169,7 +181,8 @@ TEST(Ros2View, AnotherVendorReadsTheMapAndTrajectoryAsRviz2Would) {
     if (topic == "sgraphs/status") continue;
     SCOPED_TRACE(topic);
     ASSERT_TRUE(on["topics"].contains(topic));
-    for (const char* figure : {"samples_sent", "bytes_sent", "samples_received", "bytes_received"}) {
+    for (const char* figure :
+         {"samples_sent", "bytes_sent", "samples_received", "bytes_received"}) {
       EXPECT_EQ(on["topics"][topic][figure], figures[figure]) << figure;
     }
     map_bytes += figures["bytes_sent"].get<std::uint64_t>();
@@ -190,16 +203,19 @@ TEST(Ros2View, ALateTransientLocalReaderGetsTheLastMap) {
     ~Cleanup() { fs::remove_all(dir); }
   } cleanup{dir};
   const int domain = testDomain(142);
-  AgentProcess agent("a", dir, 142,
-                     {"input.type=sim", "input.scenario=construction_site", "input.robot=a", "input.rate=0",
-                      "agent.linger_s=60", "agent.stats_period_s=0.5", "ros2.enabled=true", "ros2.period_s=1000"});
+  AgentProcess agent(
+      "a", dir, 142,
+      {"input.type=sim", "input.scenario=construction_site", "input.robot=a", "input.rate=0",
+       "agent.linger_s=60", "agent.stats_period_s=0.5", "ros2.enabled=true", "ros2.period_s=1000"});
   ASSERT_TRUE(eventually(120s, [&] {
     const auto stats = agent.read("stats.json");
     return stats && stats->value("input_ended", false);
   })) << "a's input did not end";
   // A few of the writer's heartbeat periods: the historical sample may come on the answer to one.
-  CycloneProcess late("cyclone_ros2_reader", {std::to_string(domain), "a", "6", "transient_local"}, dir / "late.json");
-  CycloneProcess live("cyclone_ros2_reader", {std::to_string(domain), "a", "6", "volatile"}, dir / "live.json");
+  CycloneProcess late("cyclone_ros2_reader", {std::to_string(domain), "a", "6", "transient_local"},
+                      dir / "late.json");
+  CycloneProcess live("cyclone_ros2_reader", {std::to_string(domain), "a", "6", "volatile"},
+                      dir / "live.json");
   ASSERT_EQ(late.wait(30s), 0) << late.output();
   ASSERT_EQ(live.wait(30s), 0) << live.output();
   EXPECT_EQ(agent.stop(), 0);
@@ -207,7 +223,8 @@ TEST(Ros2View, ALateTransientLocalReaderGetsTheLastMap) {
   const Json vol = Json::parse(live.output());
   EXPECT_EQ(tl["matched"], 1);
   EXPECT_EQ(vol["matched"], 1);
-  EXPECT_EQ(tl["maps"], 1) << "the transient local reader did not get the map written before it joined";
+  EXPECT_EQ(tl["maps"], 1)
+      << "the transient local reader did not get the map written before it joined";
   EXPECT_EQ(tl["paths"], 1);
   ASSERT_TRUE(tl["map"].is_object());
   ASSERT_FALSE(tl["map"]["markers"].empty());
@@ -216,7 +233,8 @@ TEST(Ros2View, ALateTransientLocalReaderGetsTheLastMap) {
   EXPECT_EQ(tl["path"]["frame_id"], "a/map");
   const auto tum = readTum(dir / "a" / "trajectory.tum");
   EXPECT_GT(tum.size(), 10u);
-  EXPECT_LE(tl["path"]["poses"].get<std::size_t>(), 2u) << "not the first path: " << tum.size() << " poses at the end";
+  EXPECT_LE(tl["path"]["poses"].get<std::size_t>(), 2u)
+      << "not the first path: " << tum.size() << " poses at the end";
   EXPECT_EQ(vol["maps"], 0) << "a volatile reader got a map written before it joined";
   EXPECT_EQ(vol["paths"], 0);
 }
