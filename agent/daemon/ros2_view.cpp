@@ -19,7 +19,6 @@
 namespace sgraphs::agent {
 
 namespace fdds = eprosima::fastdds::dds;
-using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
