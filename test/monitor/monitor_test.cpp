@@ -149,18 +149,29 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   config.replay.seed = 1;
   config.replay.rate = 4.0;
   config.sets = {"dds.shared_memory=false"};
+  // The views are taken while the agents, their input played, still serve their final maps.
+  config.defaults.linger_s = 45.0;
   launch::Fleet fleet(config, {"a", "b"});
   std::string error;
   ASSERT_TRUE(fleet.start(error)) << error;
-  for (const auto& [name, code] : fleet.wait(6min)) ASSERT_EQ(code, 0) << name << " (see its agent.log)";
+  const auto serving = [&](const Json& fleet_json) {
+    int n = 0;
+    for (const auto& agent : fleet_json.value("agents", Json::array()))
+      n += agent.value("state", "") == "serving" && agent.value("alive", false);
+    return n == 2;
+  };
+  ASSERT_TRUE(eventually(6min, [&] {
+    const Json now = Json::parse(fileText(dir / "fleet.json"), nullptr, false);
+    return !now.is_discarded() && serving(now);
+  })) << "the agents did not both reach 'serving'; see " << dir / "fleet.json";
+  // The maps of a run's end settle within a few broker rounds of the input's end.
+  std::this_thread::sleep_for(5s);
 
-  // The agents are gone; the monitor still holds their maps (--exit-when-gone 30): the views now.
   const std::string clients = std::string(SGRAPHS_SOURCE_DIR) + "/test/viz/clients";
   ASSERT_TRUE(fs::exists(clients + "/node_modules/@foxglove/ws-protocol"))
       << "no " << clients << "/node_modules (scripts/setup runs npm ci there)";
   const std::string foxglove_out = run("cd '" + clients + "' && node foxglove_client.mjs ws://127.0.0.1:" + foxglove_port +
                                        " --seconds 15 --expect-topics /a/map/scene,/b/map/scene,/tf 2>&1");
-  const Json maps[] = {readJson(dir / "run" / "a" / "map.json"), readJson(dir / "run" / "b" / "map.json")};
   const Eigen::Isometry3d T_world_a = isometry(world["robots"][0]["T_world_odom"]);
   ASSERT_EQ(world["robots"][0]["name"].as<std::string>(), "a");
   std::vector<TruthRoom> rooms;
@@ -189,6 +200,12 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   run("timeout 120 chromium --headless=new --no-sandbox --disable-gpu --hide-scrollbars --window-size=1280,600 "
       "--virtual-time-budget=5000 --screenshot=" + png.string() + " '" + url + "' > " + (dir / "chromium.log").string() + " 2>&1");
   ASSERT_TRUE(fs::exists(png)) << "no screenshot; see " << dir / "chromium.log";
+  {
+    const Json during = readJson(dir / "fleet.json");
+    ASSERT_TRUE(serving(during)) << "the views were not taken while both agents ran";
+  }
+  for (const auto& [name, code] : fleet.wait(6min)) ASSERT_EQ(code, 0) << name << " (see its agent.log)";
+  const Json maps[] = {readJson(dir / "run" / "a" / "map.json"), readJson(dir / "run" / "b" / "map.json")};
 
   // The monitor sees both go and ends by itself.
   EXPECT_EQ(monitor.wait(60s), 0) << fileText(dir / "monitor.err");
