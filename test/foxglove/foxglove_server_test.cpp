@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <memory>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "test/foxglove/ws_test_client.hpp"
 
@@ -239,6 +242,52 @@ TEST(FoxgloveServer, AnswersBadClientMessagesWithStatusAndGoesOn) {
   ASSERT_EQ(frames.size(), 1u);
   EXPECT_EQ(frames[0].subscription, 5u);
   EXPECT_EQ(frames[0].payload, R"({"x":3})");
+}
+
+// Publishers on several threads while clients come and go: each client gets every channel's
+// messages in the order they were published, ending with the last one.
+TEST(FoxgloveServer, KeepsEachChannelsOrderAcrossPublisherThreads) {
+  auto server = startServer();
+  constexpr int kChannels = 3, kMessages = 300;
+  std::vector<ChannelId> ids;
+  for (int c = 0; c < kChannels; ++c) ids.push_back(server->advertise({"/c" + std::to_string(c), "test.Seq", "{}"}));
+
+  WsTestClient steady(server->port());
+  ASSERT_TRUE(steady.waitOpen());
+  ASSERT_TRUE(steady.waitOp("advertise"));
+  for (int c = 0; c < kChannels; ++c) subscribe(steady, 100 + c, ids[c]);
+  steady.sendText("sync");  // answered once the subscriptions are in place
+  ASSERT_TRUE(steady.waitOp("status"));
+
+  std::vector<std::thread> publishers;
+  for (int c = 0; c < kChannels; ++c) {
+    publishers.emplace_back([&, c] {
+      for (int i = 1; i <= kMessages; ++i) server->publish(ids[c], i, json{{"seq", i}}.dump());
+    });
+  }
+  for (int round = 0; round < 5; ++round) {  // a client that subscribes mid-stream, then leaves
+    WsTestClient passing(server->port());
+    ASSERT_TRUE(passing.waitOpen());
+    ASSERT_TRUE(passing.waitOp("advertise"));
+    for (int c = 0; c < kChannels; ++c) subscribe(passing, c, ids[c]);
+  }
+  for (auto& t : publishers) t.join();
+
+  std::vector<std::vector<std::uint64_t>> seen(kChannels);
+  for (int tries = 0; tries < 100; ++tries) {
+    for (auto& s : seen) s.clear();
+    for (const auto& f : steady.waitData(0)) seen.at(f.subscription - 100).push_back(f.log_time_ns);
+    bool complete = true;
+    for (const auto& s : seen) complete = complete && !s.empty() && s.back() == kMessages;
+    if (complete) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  for (int c = 0; c < kChannels; ++c) {
+    ASSERT_EQ(seen[c].size(), std::size_t(kMessages)) << "channel " << c;
+    for (std::size_t i = 0; i < seen[c].size(); ++i) ASSERT_EQ(seen[c][i], i + 1) << "channel " << c;
+  }
+  EXPECT_EQ(server->counters().messages_dropped, 0u);
+  EXPECT_EQ(server->counters().connections, 6u);
 }
 
 TEST(FoxgloveServer, ClosesClientsWhenDestroyed) {

@@ -209,6 +209,36 @@ TEST(FoxgloveView, ConnectedClientFollowsUpdatesAndChannelsThatGo) {
                                                 {"/a/map/trajectory/a", "foxglove.PosesInFrame"}}));
 }
 
+// The client's checks themselves: a message that breaks its foxglove schema is reported, and
+// an expected topic without messages makes it fail.
+TEST(FoxgloveClientScript, ReportsInvalidMessagesAndMissingTopics) {
+  FoxgloveServer server(ServerOptions{});
+  const ChannelId bad = server.advertise({"/bad/scene", "foxglove.SceneUpdate", "{}"});
+  server.publish(bad, 1, R"({"entities": [{"id": 5}]})");
+  const ChannelId own = server.advertise({"/own", "test.Own", "{}"});
+  server.publish(own, 2, R"({"anything": true})");  // not a foxglove.* schema: not validated
+
+  NodeClient client(server.port(), "--seconds 2 --expect-topics /bad/scene,/own,/never");
+  const ClientRun run = client.finish();
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  const json& s = run.summary;
+  EXPECT_EQ(s["missingTopics"], json::array({"/never"}));
+  EXPECT_EQ(s["messages"]["/bad/scene"], 1);
+  EXPECT_EQ(s["messages"]["/own"], 1);
+  ASSERT_EQ(s["failures"].size(), 1u) << s.dump();
+  EXPECT_EQ(s["failures"][0]["topic"], "/bad/scene");
+  EXPECT_EQ(s["failures"][0]["schemaName"], "foxglove.SceneUpdate");
+}
+
+TEST(FoxgloveClientScript, FailsWithoutAServer) {
+  int port = 0;
+  { port = FoxgloveServer(ServerOptions{}).port(); }  // a port nobody listens on any more
+  NodeClient client(port, "--seconds 2");
+  const ClientRun run = client.finish();
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_EQ(run.summary["connected"], false);
+}
+
 TEST(FoxgloveView, NamesTheAddressWhenThePortIsTaken) {
   FoxgloveView first(ephemeral());
   ViewOptions taken = ephemeral();
