@@ -3,7 +3,6 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <cstring>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -11,7 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
@@ -20,50 +18,11 @@ namespace {
 
 using Endpoint = websocketpp::server<websocketpp::config::asio>;
 using Hdl = websocketpp::connection_hdl;
-using Json = nlohmann::json;
 using Opcode = websocketpp::frame::opcode::value;
+using protocol::ClientRequest;
 
-constexpr const char* kSubprotocol = "foxglove.websocket.v1";
-constexpr std::uint8_t kMessageDataOpcode = 0x01;
-constexpr int kStatusError = 2;
 constexpr auto kShutdownBound = std::chrono::seconds(1);
-
-// messageData: opcode, subscription id (u32 LE), log time (u64 ns LE), payload.
-std::string messageDataFrame(std::uint32_t subscription, std::uint64_t log_time_ns,
-                             const std::string& payload) {
-  std::string frame(1 + 4 + 8 + payload.size(), '\0');
-  frame[0] = static_cast<char>(kMessageDataOpcode);
-  for (int i = 0; i < 4; ++i) frame[1 + i] = static_cast<char>((subscription >> (8 * i)) & 0xff);
-  for (int i = 0; i < 8; ++i) frame[5 + i] = static_cast<char>((log_time_ns >> (8 * i)) & 0xff);
-  std::memcpy(frame.data() + 13, payload.data(), payload.size());
-  return frame;
-}
-
-Json channelJson(ChannelId id, const ChannelSpec& spec) {
-  return {{"id", id},
-          {"topic", spec.topic},
-          {"encoding", "json"},
-          {"schemaName", spec.schema_name},
-          {"schema", spec.schema},
-          {"schemaEncoding", "jsonschema"}};
-}
-
-// The u32 at obj[key], if obj is an object holding a non-negative integer that fits.
-bool readU32(const Json& obj, const char* key, std::uint32_t& out) {
-  if (!obj.is_object()) return false;
-  const auto it = obj.find(key);
-  if (it == obj.end() || !it->is_number_integer()) return false;
-  if (it->is_number_unsigned()) {
-    const auto v = it->get<std::uint64_t>();
-    if (v > 0xffffffffu) return false;
-    out = static_cast<std::uint32_t>(v);
-    return true;
-  }
-  const auto v = it->get<std::int64_t>();
-  if (v < 0 || v > 0xffffffffLL) return false;
-  out = static_cast<std::uint32_t>(v);
-  return true;
-}
+constexpr std::size_t kMaxClientMessageBytes = 1u << 20;
 
 struct Channel {
   ChannelSpec spec;
@@ -126,14 +85,13 @@ struct FoxgloveServer::Impl {
 
   void replyStatus(const Hdl& hdl, const std::string& message) {
     ++bad;
-    const Json status = {{"op", "status"}, {"level", kStatusError}, {"message", message}};
-    sendNow({hdl, status.dump(), websocketpp::frame::opcode::text});
+    sendNow({hdl, protocol::status(protocol::StatusLevel::error, message), websocketpp::frame::opcode::text});
   }
 
   bool onValidate(const Hdl& hdl) {
     const auto con = endpoint.get_con_from_hdl(hdl);
-    for (const auto& protocol : con->get_requested_subprotocols()) {
-      if (protocol == kSubprotocol) {
+    for (const auto& offered : con->get_requested_subprotocols()) {
+      if (offered == kSubprotocol) {
         con->select_subprotocol(kSubprotocol);
         return true;
       }
@@ -145,19 +103,15 @@ struct FoxgloveServer::Impl {
   }
 
   void onOpen(const Hdl& hdl) {
-    Json advertise = {{"op", "advertise"}, {"channels", Json::array()}};
+    std::vector<std::pair<ChannelId, ChannelSpec>> current;
     {
       std::lock_guard<std::mutex> lock(mutex);
       clients.emplace(hdl, Client{});
-      for (const auto& [id, channel] : channels) advertise["channels"].push_back(channelJson(id, channel.spec));
+      for (const auto& [id, channel] : channels) current.emplace_back(id, channel.spec);
     }
     ++connections;
-    const Json info = {{"op", "serverInfo"},
-                       {"name", options.name},
-                       {"capabilities", Json::array()},
-                       {"supportedEncodings", Json::array({"json"})}};
-    sendNow({hdl, info.dump(), websocketpp::frame::opcode::text});
-    sendNow({hdl, advertise.dump(), websocketpp::frame::opcode::text});
+    sendNow({hdl, protocol::serverInfo(options.name), websocketpp::frame::opcode::text});
+    sendNow({hdl, protocol::advertise(current), websocketpp::frame::opcode::text});
   }
 
   void onClose(const Hdl& hdl) {
@@ -165,70 +119,48 @@ struct FoxgloveServer::Impl {
     clients.erase(hdl);
   }
 
-  void onSubscribe(const Hdl& hdl, const Json& message) {
-    const auto list = message.find("subscriptions");
-    if (list == message.end() || !list->is_array()) {
-      replyStatus(hdl, "subscribe: \"subscriptions\" must be an array");
-      return;
-    }
-    std::vector<std::string> problems;
+  // Subscriptions to unknown channels, or that reuse an id or a channel, are refused.
+  void onSubscribe(const Hdl& hdl, const ClientRequest& request, std::vector<std::string>& problems) {
     std::vector<Outgoing> latched;
     {
       std::lock_guard<std::mutex> lock(mutex);
       const auto client = clients.find(hdl);
       if (client == clients.end()) return;
-      for (const auto& entry : *list) {
-        std::uint32_t id = 0, channel_id = 0;
-        if (!readU32(entry, "id", id) || !readU32(entry, "channelId", channel_id)) {
-          problems.push_back("subscribe: each subscription needs an unsigned \"id\" and \"channelId\"");
-          continue;
-        }
+      Client& c = client->second;
+      for (const auto& [id, channel_id] : request.subscriptions) {
         const auto channel = channels.find(channel_id);
         if (channel == channels.end()) {
           problems.push_back("subscribe: unknown channel " + std::to_string(channel_id));
-        } else if (client->second.channel_of.count(id)) {
+        } else if (c.channel_of.count(id)) {
           problems.push_back("subscribe: subscription id " + std::to_string(id) + " is in use");
-        } else if (client->second.subscription_of.count(channel_id)) {
+        } else if (c.subscription_of.count(channel_id)) {
           problems.push_back("subscribe: channel " + std::to_string(channel_id) + " is already subscribed");
         } else {
-          client->second.channel_of[id] = channel_id;
-          client->second.subscription_of[channel_id] = id;
+          c.channel_of[id] = channel_id;
+          c.subscription_of[channel_id] = id;
           if (channel->second.latched) {
-            latched.push_back({hdl, messageDataFrame(id, channel->second.latched_time_ns, *channel->second.latched),
+            latched.push_back({hdl, protocol::messageData(id, channel->second.latched_time_ns, *channel->second.latched),
                                websocketpp::frame::opcode::binary});
           }
         }
       }
     }
-    for (const auto& problem : problems) replyStatus(hdl, problem);
     for (const auto& out : latched) sendNow(out);
   }
 
-  void onUnsubscribe(const Hdl& hdl, const Json& message) {
-    const auto list = message.find("subscriptionIds");
-    if (list == message.end() || !list->is_array()) {
-      replyStatus(hdl, "unsubscribe: \"subscriptionIds\" must be an array");
-      return;
-    }
-    std::vector<std::string> problems;
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      const auto client = clients.find(hdl);
-      if (client == clients.end()) return;
-      for (const auto& entry : *list) {
-        const Json wrapped = {{"id", entry}};
-        std::uint32_t id = 0;
-        const auto sub = readU32(wrapped, "id", id) ? client->second.channel_of.find(id)
-                                                    : client->second.channel_of.end();
-        if (sub == client->second.channel_of.end()) {
-          problems.push_back("unsubscribe: unknown subscription " + entry.dump());
-          continue;
-        }
-        client->second.subscription_of.erase(sub->second);
-        client->second.channel_of.erase(sub);
+  void onUnsubscribe(const Hdl& hdl, const ClientRequest& request, std::vector<std::string>& problems) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto client = clients.find(hdl);
+    if (client == clients.end()) return;
+    for (const auto id : request.subscription_ids) {
+      const auto sub = client->second.channel_of.find(id);
+      if (sub == client->second.channel_of.end()) {
+        problems.push_back("unsubscribe: unknown subscription " + std::to_string(id));
+        continue;
       }
+      client->second.subscription_of.erase(sub->second);
+      client->second.channel_of.erase(sub);
     }
-    for (const auto& problem : problems) replyStatus(hdl, problem);
   }
 
   void onMessage(const Hdl& hdl, const Endpoint::message_ptr& message) {
@@ -236,29 +168,16 @@ struct FoxgloveServer::Impl {
       replyStatus(hdl, "binary client messages are not supported (no clientPublish capability)");
       return;
     }
-    const Json parsed = Json::parse(message->get_payload(), nullptr, false);
-    if (parsed.is_discarded() || !parsed.is_object()) {
-      replyStatus(hdl, "client message is not a JSON object");
-      return;
-    }
-    const auto op = parsed.find("op");
-    if (op == parsed.end() || !op->is_string()) {
-      replyStatus(hdl, "client message has no string \"op\"");
-      return;
-    }
-    if (*op == "subscribe") {
-      onSubscribe(hdl, parsed);
-    } else if (*op == "unsubscribe") {
-      onUnsubscribe(hdl, parsed);
-    } else {
-      replyStatus(hdl, "unsupported op \"" + op->get<std::string>() + "\"");
-    }
+    ClientRequest request = protocol::parseClientText(message->get_payload());
+    std::vector<std::string> problems = std::move(request.problems);
+    if (request.op == ClientRequest::Op::subscribe) onSubscribe(hdl, request, problems);
+    if (request.op == ClientRequest::Op::unsubscribe) onUnsubscribe(hdl, request, problems);
+    for (const auto& problem : problems) replyStatus(hdl, problem);
   }
 
-  // Frames of one text message to every client.
-  std::vector<Outgoing> toAll(const Json& message) const {
+  // One text message to every client.
+  std::vector<Outgoing> toAll(const std::string& text) const {
     std::vector<Outgoing> outs;
-    const std::string text = message.dump();
     for (const auto& entry : clients) outs.push_back({entry.first, text, websocketpp::frame::opcode::text});
     return outs;
   }
@@ -281,7 +200,7 @@ FoxgloveServer::FoxgloveServer(const ServerOptions& options) : impl_(std::make_u
   s.endpoint.init_asio(ec);
   if (ec) fail(ec.message());
   s.endpoint.set_reuse_addr(true);
-  s.endpoint.set_max_message_size(1u << 20);
+  s.endpoint.set_max_message_size(kMaxClientMessageBytes);
   s.endpoint.set_validate_handler([&s](Hdl hdl) { return s.onValidate(hdl); });
   s.endpoint.set_open_handler([&s](Hdl hdl) { s.onOpen(hdl); });
   s.endpoint.set_close_handler([&s](Hdl hdl) { s.onClose(hdl); });
@@ -345,7 +264,7 @@ ChannelId FoxgloveServer::advertise(const ChannelSpec& channel) {
     std::lock_guard<std::mutex> lock(s.mutex);
     id = s.next_id++;
     s.channels[id] = Channel{channel, nullptr, 0};
-    outs = s.toAll({{"op", "advertise"}, {"channels", Json::array({channelJson(id, channel)})}});
+    outs = s.toAll(protocol::advertise({{id, channel}}));
   }
   s.queue(std::move(outs));
   return id;
@@ -363,7 +282,7 @@ void FoxgloveServer::unadvertise(ChannelId channel) {
       client.channel_of.erase(sub->second);
       client.subscription_of.erase(sub);
     }
-    outs = s.toAll({{"op", "unadvertise"}, {"channelIds", Json::array({channel})}});
+    outs = s.toAll(protocol::unadvertise({channel}));
   }
   s.queue(std::move(outs));
 }
@@ -381,7 +300,7 @@ bool FoxgloveServer::publish(ChannelId channel, std::uint64_t log_time_ns, const
     for (const auto& [hdl, client] : s.clients) {
       const auto sub = client.subscription_of.find(channel);
       if (sub != client.subscription_of.end()) {
-        outs.push_back({hdl, messageDataFrame(sub->second, log_time_ns, *payload), websocketpp::frame::opcode::binary});
+        outs.push_back({hdl, protocol::messageData(sub->second, log_time_ns, *payload), websocketpp::frame::opcode::binary});
       }
     }
   }

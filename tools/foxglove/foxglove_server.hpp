@@ -11,12 +11,14 @@
 // Threads: asio runs on a thread the server owns. advertise(), unadvertise() and publish() may
 // be called from any thread; publish() to a channel nobody subscribed to only stores the
 // latched copy. A client that reads too slowly loses messages (counted), it never holds up
-// the publisher or other clients.
+// the publisher or other clients. The messages themselves are in foxglove_protocol.hpp.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <string>
+
+#include "tools/foxglove/foxglove_protocol.hpp"
 
 namespace sgraphs::foxglove {
 
@@ -26,15 +28,6 @@ struct ServerOptions {
   std::string name = "sgraphs";        // serverInfo.name
   std::size_t max_buffered_bytes = 16u << 20;  // per client; messages beyond it are dropped
 };
-
-// One channel as the clients see it: JSON messages described by a JSON Schema.
-struct ChannelSpec {
-  std::string topic;
-  std::string schema_name;  // e.g. "foxglove.SceneUpdate"
-  std::string schema;       // JSON Schema text (schemaEncoding "jsonschema")
-};
-
-using ChannelId = std::uint32_t;
 
 struct ServerCounters {
   std::uint64_t connections = 0;          // clients accepted since start
