@@ -2,7 +2,7 @@
 # the view of Scenes against @foxglove/ws-protocol's client (node, test/viz/clients).
 if(TARGET sgraphs_foxglove)
   find_package(websocketpp CONFIG REQUIRED)
-  sgraphs_add_test(foxglove_server_tests SOURCES foxglove_protocol_test.cpp foxglove_server_test.cpp
+  sgraphs_add_test(foxglove_server_tests SOURCES foxglove_protocol_test.cpp foxglove_server_test.cpp foxglove_slow_client_test.cpp
                    LIBS sgraphs_foxglove websocketpp::websocketpp nlohmann_json::nlohmann_json Threads::Threads
                    LABELS unit)
   target_compile_definitions(foxglove_server_tests PRIVATE ASIO_STANDALONE)

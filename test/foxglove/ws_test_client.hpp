@@ -136,6 +136,12 @@ class WsTestClient {
     for (const auto& b : binaries_) frames.push_back(decode(b));
     return frames;
   }
+  // Waits until at least `count` binary frames arrived; returns how many did.
+  std::size_t waitDataCount(std::size_t count, std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, timeout, [&] { return binaries_.size() >= count; });
+    return binaries_.size();
+  }
   std::size_t textCount(const std::string& op) {
     std::lock_guard<std::mutex> lock(mutex_);
     std::size_t n = 0;
