@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/daemon/fault_stats.hpp"
+#include "agent/daemon/map_scene.hpp"
 #include "agent/input/ros/input_error.hpp"
 #include "agent/daemon/synthetic.hpp"
 
@@ -51,6 +52,9 @@ Daemon::Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source)
   if (config_.input.type != "none") {
     if (!source) throw std::runtime_error("input: no source for input.type " + config_.input.type);
     session_ = std::make_unique<Session>(config_, *transport_, std::move(source));
+    if (config_.output.mcap)
+      map_recording_ = std::make_unique<MapRecording>(
+          (std::filesystem::path(config_.output.dir) / "map.mcap").string());
   }
   clock_start_unix_s_ = config_.input.start_unix_s > 0.0 ? config_.input.start_unix_s : unix_started_s_;
   if (!config_.agent.state_dir.empty()) {
@@ -59,6 +63,12 @@ Daemon::Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source)
     } else {
       spdlog::warn("agent.state_dir: input.type none has no state to save; ignored");
     }
+  }
+  if (config_.ros2.enabled && !session_) spdlog::warn("ros2.enabled: input.type none has no map to show; ignored");
+  if (config_.ros2.enabled && session_) {
+    dds::DdsConfig ros2_dds = config_.dds;
+    if (config_.ros2.domain_id >= 0) ros2_dds.domain_id = config_.ros2.domain_id;
+    ros2_view_ = std::make_unique<Ros2View>(ros2_dds, config_.agent.name);
   }
   spdlog::info("agent '{}' on DDS domain {} (interfaces {}, shm {}, multicast {})",
                config_.agent.name, config_.dds.domain_id, fmt::join(config_.dds.interfaces, ","),
@@ -122,6 +132,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
   const auto status_period = std::chrono::duration<double>(config_.agent.status_period_s);
   auto next_tick = std::chrono::steady_clock::now();
   auto next_stats = next_tick;
+  auto next_view = next_tick;
   auto next_state = next_tick + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(config_.agent.state_period_s));
   while (!stop.load()) {
@@ -142,6 +153,11 @@ void Daemon::run(const std::atomic<bool>& stop) {
       writeOutputs();
       next_stats = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(config_.agent.stats_period_s));
+    }
+    if (ros2_view_ && now >= next_view) {
+      publishViews();
+      next_view = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(config_.ros2.period_s));
     }
     if (state_store_ && now >= next_state) {
       saveState();
@@ -164,8 +180,13 @@ void Daemon::run(const std::atomic<bool>& stop) {
   }
   publishStatus("stopping");
   saveState();
+  publishViews();  // the final map: counted in the stats written next
   writeOutputs();
   if (session_) session_->writeOutputs();  // the final map and alignments
+}
+
+void Daemon::publishViews() {
+  if (ros2_view_ && session_) ros2_view_->publish(sceneOfMap(session_->outputs()));
 }
 
 bool Daemon::lingeredEnough() const {
@@ -371,10 +392,15 @@ void Daemon::writeOutputs() const {
                       {"bytes", state_store_->lastStateBytes()},
                       {"saved_unix_s", state_saved_unix_s_}};
   }
+  if (ros2_view_) {
+    const Ros2ViewCounters views = ros2_view_->counters();
+    stats["ros2_view"] = {{"published", views.published}, {"failed", views.failed}, {"readers", views.readers}};
+  }
   stats["security"] = {{"enabled", config_.security.enabled},
                        {"refused_participants", transport_->refusedParticipants()}};
   const fs::path dir(config_.output.dir);
   writeAtomically(dir / "stats.json", stats.dump(1));
+  if (map_recording_) map_recording_->record(session_->outputs());
   if (!session_) writeAtomically(dir / "received.json", recording_.toJson());
 }
 

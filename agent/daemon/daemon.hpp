@@ -12,7 +12,9 @@
 #include "agent/daemon/config.hpp"
 #include "agent/daemon/event_queue.hpp"
 #include "agent/daemon/inbox.hpp"
+#include "agent/daemon/map_recording.hpp"
 #include "agent/daemon/peer_table.hpp"
+#include "agent/daemon/ros2_view.hpp"
 #include "agent/daemon/session.hpp"
 #include "agent/daemon/state_store.hpp"
 #include "agent/daemon/transport.hpp"
@@ -40,7 +42,10 @@ class Daemon {
   void onTick();
   void publishStatus(const std::string& state);
   void publishSynthetic();
+  // stats.json (received.json for a bare peer) and, with output.mcap, a snapshot into map.mcap.
   void writeOutputs() const;
+  // ros2.enabled: the map and trajectory to the ROS 2 view.
+  void publishViews();
   double uptime() const;
   // Robot time now on the replay clock (input.rate, input.start_unix_s).
   double replayClock() const;
@@ -61,6 +66,7 @@ class Daemon {
   PeerTable peers_;
   RecordingInbox recording_;          // bare peers and synthetic input: what arrived
   std::unique_ptr<Session> session_;  // input.type sim | dataset
+  std::unique_ptr<MapRecording> map_recording_;  // output.mcap, with a session
   std::set<std::string> geometry_requested_;  // peers whose first room we asked for
   double input_ended_s_ = -1.0;               // uptime at which the input ended; <0 = running
   std::string input_error_;                   // the input failed while playing: why
@@ -70,6 +76,7 @@ class Daemon {
   std::vector<RestartRecord> restarts_;       // every resume of this agent, oldest first
   std::uint64_t state_saves_ = 0, state_save_failures_ = 0;
   double state_saved_unix_s_ = 0.0;
+  std::unique_ptr<Ros2View> ros2_view_;       // ros2.enabled; destroyed first (flushes)
 };
 
 }  // namespace sgraphs::agent
