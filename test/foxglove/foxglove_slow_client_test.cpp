@@ -1,5 +1,5 @@
 // A client that stops reading loses messages once its send buffer is full; the publisher and the
-// other clients go on. The stuck client is a bare socket: it does the WebSocket handshake,
+// other clients go on, and shutdown does not wait for it. The stuck client is a bare socket: it does the WebSocket handshake,
 // subscribes, and never reads again.
 #include <gtest/gtest.h>
 
@@ -8,6 +8,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <memory>
 #include <string>
 
 #include "test/foxglove/ws_test_client.hpp"
@@ -57,7 +59,8 @@ class StuckClient {
 TEST(FoxgloveServer, DropsMessagesForAClientThatStoppedReading) {
   ServerOptions options;
   options.max_buffered_bytes = 256u << 10;
-  FoxgloveServer server(options);
+  auto owned = std::make_unique<FoxgloveServer>(options);
+  FoxgloveServer& server = *owned;
   const ChannelId map = server.advertise({"/map", "test.Map", "{}"});
 
   StuckClient stuck(server.port());
@@ -86,6 +89,12 @@ TEST(FoxgloveServer, DropsMessagesForAClientThatStoppedReading) {
   // Everything the reader got, plus what went into the stuck client's socket before it filled.
   EXPECT_EQ(counters.messages_sent + counters.messages_dropped, 2u * kMessages);
   EXPECT_EQ(server.clients(), 2);
+
+  // Shutdown ends although the stuck client cannot take a close frame (its socket is full).
+  const auto start = std::chrono::steady_clock::now();
+  owned.reset();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));  // a hang, not speed
+  EXPECT_TRUE(reader.waitClosed());
 }
 
 }  // namespace
