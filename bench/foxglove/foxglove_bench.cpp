@@ -15,7 +15,8 @@ using namespace sgraphs;
 void BM_PublishNoSubscriber(benchmark::State& state) {
   foxglove::FoxgloveServer server(foxglove::ServerOptions{});
   const auto channel = server.advertise({"/map", "test.Map", "{}"});
-  const std::string payload = "\"" + std::string(static_cast<std::size_t>(state.range(0)), 'm') + "\"";
+  const std::string payload =
+      "\"" + std::string(static_cast<std::size_t>(state.range(0)), 'm') + "\"";
   std::uint64_t t = 0;
   for (auto _ : state) benchmark::DoNotOptimize(server.publish(channel, ++t, payload));
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
@@ -29,7 +30,8 @@ viz::Scene scene(const std::string& agent, int rooms) {
   for (int i = 0; i < rooms; ++i) {
     const Eigen::Vector3d c(6.0 * (i % 10), 6.0 * (i / 10), 0.0);
     s.rooms.push_back({agent, i, 4, c, 5.0, 5.0, 0.0});
-    for (int w = 0; w < 4; ++w) s.walls.push_back({agent, 4 * i + w, c, c + Eigen::Vector3d(2.5, w, 0), 0.0, 2.5});
+    for (int w = 0; w < 4; ++w)
+      s.walls.push_back({agent, 4 * i + w, c, c + Eigen::Vector3d(2.5, w, 0), 0.0, 2.5});
   }
   viz::SceneTrajectory path{agent, {}};
   for (int i = 0; i < 1000; ++i) path.poses.emplace_back(0.1 * i, Eigen::Isometry3d::Identity());

@@ -19,20 +19,29 @@ TEST(FoxgloveProtocol, MessageDataIsOpcodeSubscriptionTimeAndPayloadLittleEndian
 
 TEST(FoxgloveProtocol, ServerMessagesHaveTheSpecsFields) {
   const json info = json::parse(serverInfo("srv"));
-  EXPECT_EQ(info, (json{{"op", "serverInfo"}, {"name", "srv"}, {"capabilities", json::array()},
+  EXPECT_EQ(info, (json{{"op", "serverInfo"},
+                        {"name", "srv"},
+                        {"capabilities", json::array()},
                         {"supportedEncodings", {"json"}}}));
   const json ad = json::parse(advertise({{7, {"/t", "foxglove.Log", "{\"type\":\"object\"}"}}}));
   EXPECT_EQ(ad, (json{{"op", "advertise"},
                       {"channels",
-                       {{{"id", 7}, {"topic", "/t"}, {"encoding", "json"}, {"schemaName", "foxglove.Log"},
-                         {"schema", "{\"type\":\"object\"}"}, {"schemaEncoding", "jsonschema"}}}}}));
+                       {{{"id", 7},
+                         {"topic", "/t"},
+                         {"encoding", "json"},
+                         {"schemaName", "foxglove.Log"},
+                         {"schema", "{\"type\":\"object\"}"},
+                         {"schemaEncoding", "jsonschema"}}}}}));
   EXPECT_EQ(json::parse(advertise({}))["channels"], json::array());
-  EXPECT_EQ(json::parse(unadvertise({1, 2})), (json{{"op", "unadvertise"}, {"channelIds", {1, 2}}}));
-  EXPECT_EQ(json::parse(status(StatusLevel::error, "bad")), (json{{"op", "status"}, {"level", 2}, {"message", "bad"}}));
+  EXPECT_EQ(json::parse(unadvertise({1, 2})),
+            (json{{"op", "unadvertise"}, {"channelIds", {1, 2}}}));
+  EXPECT_EQ(json::parse(status(StatusLevel::error, "bad")),
+            (json{{"op", "status"}, {"level", 2}, {"message", "bad"}}));
 }
 
 TEST(FoxgloveProtocol, ReadsSubscribeAndUnsubscribe) {
-  const auto sub = parseClientText(R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3},{"id":4294967295,"channelId":5}]})");
+  const auto sub = parseClientText(
+      R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3},{"id":4294967295,"channelId":5}]})");
   ASSERT_EQ(sub.op, ClientRequest::Op::subscribe);
   EXPECT_TRUE(sub.problems.empty());
   ASSERT_EQ(sub.subscriptions.size(), 2u);
@@ -72,7 +81,8 @@ TEST(FoxgloveProtocol, InvalidMessagesNameWhatIsWrong) {
     const auto request = parseClientText(text);
     EXPECT_EQ(request.op, ClientRequest::Op::invalid) << text;
     ASSERT_EQ(request.problems.size(), 1u) << text;
-    EXPECT_NE(request.problems[0].find(problem), std::string::npos) << text << " -> " << request.problems[0];
+    EXPECT_NE(request.problems[0].find(problem), std::string::npos)
+        << text << " -> " << request.problems[0];
   }
 }
 

@@ -18,8 +18,10 @@ namespace {
 using nlohmann::json;
 using test::WsTestClient;
 
-const ChannelSpec kPose{"/pose", "test.Pose", R"({"type":"object","properties":{"x":{"type":"number"}}})"};
-const ChannelSpec kName{"/name", "test.Name", R"({"type":"object","properties":{"name":{"type":"string"}}})"};
+const ChannelSpec kPose{"/pose", "test.Pose",
+                        R"({"type":"object","properties":{"x":{"type":"number"}}})"};
+const ChannelSpec kName{"/name", "test.Name",
+                        R"({"type":"object","properties":{"name":{"type":"string"}}})"};
 
 std::unique_ptr<FoxgloveServer> startServer() {
   ServerOptions options;
@@ -36,7 +38,8 @@ json channelOf(const json& advertise, const std::string& topic) {
 }
 
 void subscribe(WsTestClient& client, std::uint32_t subscription, ChannelId channel) {
-  client.sendJson({{"op", "subscribe"}, {"subscriptions", {{{"id", subscription}, {"channelId", channel}}}}});
+  client.sendJson(
+      {{"op", "subscribe"}, {"subscriptions", {{{"id", subscription}, {"channelId", channel}}}}});
 }
 
 TEST(FoxgloveServer, SendsServerInfoAndAdvertisesChannelsOnConnect) {
@@ -250,7 +253,8 @@ TEST(FoxgloveServer, KeepsEachChannelsOrderAcrossPublisherThreads) {
   auto server = startServer();
   constexpr int kChannels = 3, kMessages = 300;
   std::vector<ChannelId> ids;
-  for (int c = 0; c < kChannels; ++c) ids.push_back(server->advertise({"/c" + std::to_string(c), "test.Seq", "{}"}));
+  for (int c = 0; c < kChannels; ++c)
+    ids.push_back(server->advertise({"/c" + std::to_string(c), "test.Seq", "{}"}));
 
   WsTestClient steady(server->port());
   ASSERT_TRUE(steady.waitOpen());
@@ -284,7 +288,8 @@ TEST(FoxgloveServer, KeepsEachChannelsOrderAcrossPublisherThreads) {
   }
   for (int c = 0; c < kChannels; ++c) {
     ASSERT_EQ(seen[c].size(), std::size_t(kMessages)) << "channel " << c;
-    for (std::size_t i = 0; i < seen[c].size(); ++i) ASSERT_EQ(seen[c][i], i + 1) << "channel " << c;
+    for (std::size_t i = 0; i < seen[c].size(); ++i)
+      ASSERT_EQ(seen[c][i], i + 1) << "channel " << c;
   }
   EXPECT_EQ(server->counters().messages_dropped, 0u);
   EXPECT_EQ(server->counters().connections, 6u);
@@ -309,7 +314,8 @@ TEST(FoxgloveServer, NamesTheAddressWhenItCannotListen) {
     FoxgloveServer second(taken);
     FAIL() << "listened twice on one port";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("foxglove: cannot listen on 127.0.0.1:" + std::to_string(first->port()) + ": "),
+    EXPECT_NE(std::string(e.what()).find(
+                  "foxglove: cannot listen on 127.0.0.1:" + std::to_string(first->port()) + ": "),
               std::string::npos)
         << e.what();
   }

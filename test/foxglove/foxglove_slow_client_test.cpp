@@ -1,9 +1,8 @@
 // A client that stops reading loses messages once its send buffer is full; the publisher and the
-// other clients go on, and shutdown does not wait for it. The stuck client is a bare socket: it does the WebSocket handshake,
-// subscribes, and never reads again.
-#include <gtest/gtest.h>
-
+// other clients go on, and shutdown does not wait for it. The stuck client is a bare socket: it
+// does the WebSocket handshake, subscribes, and never reads again.
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -28,14 +27,18 @@ class StuckClient {
     addr.sin_family = AF_INET;
     addr.sin_port = htons(static_cast<std::uint16_t>(port));
     addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) throw std::runtime_error("connect");
-    write("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-          "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
-          "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n");
+    if (::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0)
+      throw std::runtime_error("connect");
+    write(
+        "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+        "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
+        "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n");
     // The response header, byte by byte so that nothing after it is read.
     std::string header;
     char c = 0;
-    while (header.size() < 4096 && header.find("\r\n\r\n") == std::string::npos && ::read(fd_, &c, 1) == 1) header += c;
+    while (header.size() < 4096 && header.find("\r\n\r\n") == std::string::npos &&
+           ::read(fd_, &c, 1) == 1)
+      header += c;
     if (header.rfind("HTTP/1.1 101", 0) != 0) throw std::runtime_error("handshake: " + header);
   }
   ~StuckClient() { ::close(fd_); }
@@ -43,13 +46,15 @@ class StuckClient {
   // A client text frame: FIN + text opcode, masked (key 0, so the payload goes as it is).
   void sendText(const std::string& text) {
     if (text.size() >= 126) throw std::runtime_error("test frames are short");
-    std::string frame = {static_cast<char>(0x81), static_cast<char>(0x80 | text.size()), 0, 0, 0, 0};
+    std::string frame = {
+        static_cast<char>(0x81), static_cast<char>(0x80 | text.size()), 0, 0, 0, 0};
     write(frame + text);
   }
 
  private:
   void write(const std::string& bytes) {
-    if (::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(bytes.size())) {
+    if (::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL) !=
+        static_cast<ssize_t>(bytes.size())) {
       throw std::runtime_error("send");
     }
   }
@@ -64,7 +69,8 @@ TEST(FoxgloveServer, DropsMessagesForAClientThatStoppedReading) {
   const ChannelId map = server.advertise({"/map", "test.Map", "{}"});
 
   StuckClient stuck(server.port());
-  stuck.sendText(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":)" + std::to_string(map) + "}]}");
+  stuck.sendText(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":)" +
+                 std::to_string(map) + "}]}");
   test::WsTestClient reader(server.port());
   ASSERT_TRUE(reader.waitOpen());
   ASSERT_TRUE(reader.waitOp("advertise"));
@@ -93,7 +99,8 @@ TEST(FoxgloveServer, DropsMessagesForAClientThatStoppedReading) {
   // Shutdown ends although the stuck client cannot take a close frame (its socket is full).
   const auto start = std::chrono::steady_clock::now();
   owned.reset();
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));  // a hang, not speed
+  EXPECT_LT(std::chrono::steady_clock::now() - start,
+            std::chrono::seconds(10));  // a hang, not speed
   EXPECT_TRUE(reader.waitClosed());
 }
 

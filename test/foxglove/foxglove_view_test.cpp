@@ -4,18 +4,16 @@
 #include "tools/foxglove/foxglove_view.hpp"
 
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 namespace sgraphs::foxglove {
 namespace {
@@ -36,10 +34,14 @@ class NodeClient {
  public:
   NodeClient(int port, const std::string& options) {
     if (!std::filesystem::exists(kClients + "/node_modules/@foxglove/ws-protocol")) {
-      throw std::runtime_error("no " + kClients + "/node_modules/@foxglove/ws-protocol (scripts/setup runs npm ci there)");
+      throw std::runtime_error(
+          "no " + kClients +
+          "/node_modules/@foxglove/ws-protocol (scripts/setup runs npm ci there)");
     }
-    const std::string command = "cd '" + kClients + "' && '" SGRAPHS_NODE "' foxglove_client.mjs ws://127.0.0.1:" +
-                                std::to_string(port) + " " + options + " 2>&1";
+    const std::string command =
+        "cd '" + kClients +
+        "' && '" SGRAPHS_NODE "' foxglove_client.mjs ws://127.0.0.1:" + std::to_string(port) + " " +
+        options + " 2>&1";
     pipe_ = popen(command.c_str(), "r");
     if (pipe_ == nullptr) throw std::runtime_error("cannot run " + command);
   }
@@ -83,7 +85,8 @@ viz::Scene agentScene(const std::string& agent, double offset) {
   scene.rooms.push_back({agent, 5, 4, Eigen::Vector3d(7.0, -4.5, 0.0), 3.0, 3.0, -1.2});
   scene.walls.push_back({agent, 9, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(3, 4, 0), 0.0, 2.4});
   viz::SceneTrajectory path{agent, {}};
-  for (int i = 0; i < 4; ++i) path.poses.emplace_back(i * 0.5, at(0.5 * i, offset + 0.25 * i, 0.1 * i));
+  for (int i = 0; i < 4; ++i)
+    path.poses.emplace_back(i * 0.5, at(0.5 * i, offset + 0.25 * i, 0.1 * i));
   scene.trajectories.push_back(path);
   return scene;
 }
@@ -137,8 +140,8 @@ std::map<std::string, std::string> schemaByTopic(const json& summary) {
 }
 
 const std::map<std::string, std::string> kTwoAgentChannels = {
-    {"/a/map/scene", "foxglove.SceneUpdate"},        {"/a/map/trajectory/a", "foxglove.PosesInFrame"},
-    {"/b/map/scene", "foxglove.SceneUpdate"},        {"/b/map/trajectory/b", "foxglove.PosesInFrame"},
+    {"/a/map/scene", "foxglove.SceneUpdate"}, {"/a/map/trajectory/a", "foxglove.PosesInFrame"},
+    {"/b/map/scene", "foxglove.SceneUpdate"}, {"/b/map/trajectory/b", "foxglove.PosesInFrame"},
     {"/tf", "foxglove.FrameTransforms"},
 };
 
@@ -149,8 +152,9 @@ TEST(FoxgloveView, LateClientSeesEveryAgentsMapWithValidMessages) {
   const auto scenes = twoAgents();
   view.update(scenes);
 
-  NodeClient client(view.port(), "--seconds 8 --expect-topics /a/map/scene,/a/map/trajectory/a,/b/map/scene,"
-                                 "/b/map/trajectory/b,/tf");
+  NodeClient client(view.port(),
+                    "--seconds 8 --expect-topics /a/map/scene,/a/map/trajectory/a,/b/map/scene,"
+                    "/b/map/trajectory/b,/tf");
   const ClientRun run = client.finish();
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const json& s = run.summary;
@@ -180,7 +184,8 @@ TEST(FoxgloveView, ConnectedClientFollowsUpdatesAndChannelsThatGo) {
   view.update(twoAgents());
   NodeClient client(view.port(), "--seconds 4");
   // Wait (bounded) for the client to connect, then move a's rooms and drop agent b.
-  for (int i = 0; i < 100 && view.clients() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int i = 0; i < 100 && view.clients() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_EQ(view.clients(), 1);
   // Subscribed or not yet, the client gets the newest message of each channel (latched).
   std::vector<viz::Scene> later{agentScene("a", 2.0)};
@@ -247,7 +252,8 @@ TEST(FoxgloveView, NamesTheAddressWhenThePortIsTaken) {
     FoxgloveView second(taken);
     FAIL() << "listened twice on one port";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("foxglove: cannot listen on 127.0.0.1:" + std::to_string(first.port()) + ": ", 0),
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "foxglove: cannot listen on 127.0.0.1:" + std::to_string(first.port()) + ": ", 0),
               0u)
         << e.what();
   }

@@ -9,12 +9,11 @@
 #include <cstring>
 #include <functional>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 #include <websocketpp/client.hpp>
 #include <websocketpp/config/asio_no_tls_client.hpp>
 
@@ -77,7 +76,8 @@ class WsTestClient {
   }
   bool waitClosed(std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
     std::unique_lock<std::mutex> lock(mutex_);
-    return cv_.wait_for(lock, timeout, [this] { return state_ == State::closed || state_ == State::failed; });
+    return cv_.wait_for(lock, timeout,
+                        [this] { return state_ == State::closed || state_ == State::failed; });
   }
 
   void sendText(const std::string& text) {
@@ -96,8 +96,9 @@ class WsTestClient {
   }
 
   // The first text message (from the start) for which `match` holds, waiting up to `timeout`.
-  std::optional<nlohmann::json> waitText(const std::function<bool(const nlohmann::json&)>& match,
-                                         std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
+  std::optional<nlohmann::json> waitText(
+      const std::function<bool(const nlohmann::json&)>& match,
+      std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
     std::unique_lock<std::mutex> lock(mutex_);
     std::optional<nlohmann::json> found;
     cv_.wait_for(lock, timeout, [&] {
@@ -111,8 +112,9 @@ class WsTestClient {
     });
     return found;
   }
-  std::optional<nlohmann::json> waitOp(const std::string& op, std::size_t nth = 0,
-                                       std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
+  std::optional<nlohmann::json> waitOp(
+      const std::string& op, std::size_t nth = 0,
+      std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
     std::unique_lock<std::mutex> lock(mutex_);
     std::optional<nlohmann::json> found;
     cv_.wait_for(lock, timeout, [&] {
@@ -129,7 +131,8 @@ class WsTestClient {
   }
 
   // Waits until at least `count` binary frames arrived; returns all received so far.
-  std::vector<DataFrame> waitData(std::size_t count, std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
+  std::vector<DataFrame> waitData(std::size_t count,
+                                  std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait_for(lock, timeout, [&] { return binaries_.size() >= count; });
     std::vector<DataFrame> frames;
@@ -137,7 +140,8 @@ class WsTestClient {
     return frames;
   }
   // Waits until at least `count` binary frames arrived; returns how many did.
-  std::size_t waitDataCount(std::size_t count, std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
+  std::size_t waitDataCount(std::size_t count,
+                            std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait_for(lock, timeout, [&] { return binaries_.size() >= count; });
     return binaries_.size();
@@ -167,8 +171,10 @@ class WsTestClient {
   static DataFrame decode(const std::string& b) {
     DataFrame f;
     if (b.size() < 13 || static_cast<std::uint8_t>(b[0]) != 0x01) return f;
-    for (int i = 0; i < 4; ++i) f.subscription |= std::uint32_t(static_cast<std::uint8_t>(b[1 + i])) << (8 * i);
-    for (int i = 0; i < 8; ++i) f.log_time_ns |= std::uint64_t(static_cast<std::uint8_t>(b[5 + i])) << (8 * i);
+    for (int i = 0; i < 4; ++i)
+      f.subscription |= std::uint32_t(static_cast<std::uint8_t>(b[1 + i])) << (8 * i);
+    for (int i = 0; i < 8; ++i)
+      f.log_time_ns |= std::uint64_t(static_cast<std::uint8_t>(b[5 + i])) << (8 * i);
     f.payload = b.substr(13);
     return f;
   }

@@ -1,7 +1,6 @@
 #include "tools/foxglove/foxglove_protocol.hpp"
 
 #include <cstring>
-
 #include <nlohmann/json.hpp>
 
 namespace sgraphs::foxglove::protocol {
@@ -70,25 +69,30 @@ std::string status(StatusLevel level, const std::string& message) {
   return Json{{"op", "status"}, {"level", static_cast<int>(level)}, {"message", message}}.dump();
 }
 
-std::string messageData(std::uint32_t subscription, std::uint64_t log_time_ns, const std::string& payload) {
+std::string messageData(std::uint32_t subscription, std::uint64_t log_time_ns,
+                        const std::string& payload) {
   std::string frame(kMessageDataHeader + payload.size(), '\0');
   frame[0] = static_cast<char>(kMessageDataOpcode);
   for (int i = 0; i < 4; ++i) frame[1 + i] = static_cast<char>((subscription >> (8 * i)) & 0xff);
   for (int i = 0; i < 8; ++i) frame[5 + i] = static_cast<char>((log_time_ns >> (8 * i)) & 0xff);
-  if (!payload.empty()) std::memcpy(frame.data() + kMessageDataHeader, payload.data(), payload.size());
+  if (!payload.empty())
+    std::memcpy(frame.data() + kMessageDataHeader, payload.data(), payload.size());
   return frame;
 }
 
 ClientRequest parseClientText(const std::string& text) {
   const Json message = Json::parse(text, nullptr, false);
-  if (message.is_discarded() || !message.is_object()) return invalid("client message is not a JSON object");
+  if (message.is_discarded() || !message.is_object())
+    return invalid("client message is not a JSON object");
   const auto op = message.find("op");
-  if (op == message.end() || !op->is_string()) return invalid("client message has no string \"op\"");
+  if (op == message.end() || !op->is_string())
+    return invalid("client message has no string \"op\"");
 
   ClientRequest request;
   if (*op == "subscribe") {
     const auto list = message.find("subscriptions");
-    if (list == message.end() || !list->is_array()) return invalid("subscribe: \"subscriptions\" must be an array");
+    if (list == message.end() || !list->is_array())
+      return invalid("subscribe: \"subscriptions\" must be an array");
     request.op = ClientRequest::Op::subscribe;
     for (const auto& entry : *list) {
       Subscription s;
@@ -101,7 +105,8 @@ ClientRequest parseClientText(const std::string& text) {
     }
   } else if (*op == "unsubscribe") {
     const auto list = message.find("subscriptionIds");
-    if (list == message.end() || !list->is_array()) return invalid("unsubscribe: \"subscriptionIds\" must be an array");
+    if (list == message.end() || !list->is_array())
+      return invalid("unsubscribe: \"subscriptionIds\" must be an array");
     request.op = ClientRequest::Op::unsubscribe;
     for (const auto& entry : *list) {
       std::uint32_t id = 0;

@@ -31,7 +31,8 @@ std::string advertise(const std::vector<std::pair<ChannelId, ChannelSpec>>& chan
 std::string unadvertise(const std::vector<ChannelId>& channels);
 std::string status(StatusLevel level, const std::string& message);
 // messageData: opcode 0x01, subscription id (u32 LE), log time (u64 ns LE), payload.
-std::string messageData(std::uint32_t subscription, std::uint64_t log_time_ns, const std::string& payload);
+std::string messageData(std::uint32_t subscription, std::uint64_t log_time_ns,
+                        const std::string& payload);
 
 struct Subscription {
   std::uint32_t id = 0;  // chosen by the client
@@ -43,7 +44,7 @@ struct Subscription {
 struct ClientRequest {
   enum class Op { subscribe, unsubscribe, invalid };
   Op op = Op::invalid;
-  std::vector<Subscription> subscriptions;    // Op::subscribe
+  std::vector<Subscription> subscriptions;      // Op::subscribe
   std::vector<std::uint32_t> subscription_ids;  // Op::unsubscribe
   std::vector<std::string> problems;
 };

@@ -9,7 +9,6 @@
 #include <thread>
 #include <utility>
 #include <vector>
-
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
@@ -85,7 +84,8 @@ struct FoxgloveServer::Impl {
 
   void replyStatus(const Hdl& hdl, const std::string& message) {
     ++bad;
-    sendNow({hdl, protocol::status(protocol::StatusLevel::error, message), websocketpp::frame::opcode::text});
+    sendNow({hdl, protocol::status(protocol::StatusLevel::error, message),
+             websocketpp::frame::opcode::text});
   }
 
   bool onValidate(const Hdl& hdl) {
@@ -120,7 +120,8 @@ struct FoxgloveServer::Impl {
   }
 
   // Subscriptions to unknown channels, or that reuse an id or a channel, are refused.
-  void onSubscribe(const Hdl& hdl, const ClientRequest& request, std::vector<std::string>& problems) {
+  void onSubscribe(const Hdl& hdl, const ClientRequest& request,
+                   std::vector<std::string>& problems) {
     std::vector<Outgoing> latched;
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -134,12 +135,15 @@ struct FoxgloveServer::Impl {
         } else if (c.channel_of.count(id)) {
           problems.push_back("subscribe: subscription id " + std::to_string(id) + " is in use");
         } else if (c.subscription_of.count(channel_id)) {
-          problems.push_back("subscribe: channel " + std::to_string(channel_id) + " is already subscribed");
+          problems.push_back("subscribe: channel " + std::to_string(channel_id) +
+                             " is already subscribed");
         } else {
           c.channel_of[id] = channel_id;
           c.subscription_of[channel_id] = id;
           if (channel->second.latched) {
-            latched.push_back({hdl, protocol::messageData(id, channel->second.latched_time_ns, *channel->second.latched),
+            latched.push_back({hdl,
+                               protocol::messageData(id, channel->second.latched_time_ns,
+                                                     *channel->second.latched),
                                websocketpp::frame::opcode::binary});
           }
         }
@@ -148,7 +152,8 @@ struct FoxgloveServer::Impl {
     for (const auto& out : latched) sendNow(out);
   }
 
-  void onUnsubscribe(const Hdl& hdl, const ClientRequest& request, std::vector<std::string>& problems) {
+  void onUnsubscribe(const Hdl& hdl, const ClientRequest& request,
+                     std::vector<std::string>& problems) {
     std::lock_guard<std::mutex> lock(mutex);
     const auto client = clients.find(hdl);
     if (client == clients.end()) return;
@@ -178,7 +183,8 @@ struct FoxgloveServer::Impl {
   // One text message to every client.
   std::vector<Outgoing> toAll(const std::string& text) const {
     std::vector<Outgoing> outs;
-    for (const auto& entry : clients) outs.push_back({entry.first, text, websocketpp::frame::opcode::text});
+    for (const auto& entry : clients)
+      outs.push_back({entry.first, text, websocketpp::frame::opcode::text});
     return outs;
   }
 };
@@ -207,7 +213,8 @@ FoxgloveServer::FoxgloveServer(const ServerOptions& options) : impl_(std::make_u
   s.endpoint.set_fail_handler([&s](Hdl hdl) { s.onClose(hdl); });
   s.endpoint.set_message_handler([&s](Hdl hdl, Endpoint::message_ptr m) { s.onMessage(hdl, m); });
 
-  s.endpoint.listen(asio::ip::tcp::endpoint(address, static_cast<unsigned short>(options.port)), ec);
+  s.endpoint.listen(asio::ip::tcp::endpoint(address, static_cast<unsigned short>(options.port)),
+                    ec);
   if (ec) fail(ec.message());
   const auto local = s.endpoint.get_local_endpoint(ec);
   if (ec) fail(ec.message());
@@ -240,7 +247,8 @@ FoxgloveServer::~FoxgloveServer() {
       std::lock_guard<std::mutex> lock(s.mutex);
       for (const auto& entry : s.clients) open.push_back(entry.first);
     }
-    for (const auto& hdl : open) s.endpoint.close(hdl, websocketpp::close::status::going_away, "server stopped", ec);
+    for (const auto& hdl : open)
+      s.endpoint.close(hdl, websocketpp::close::status::going_away, "server stopped", ec);
   });
   {
     std::unique_lock<std::mutex> lock(s.done_mutex);
@@ -287,7 +295,8 @@ void FoxgloveServer::unadvertise(ChannelId channel) {
   s.queue(std::move(outs));
 }
 
-bool FoxgloveServer::publish(ChannelId channel, std::uint64_t log_time_ns, const std::string& json) {
+bool FoxgloveServer::publish(ChannelId channel, std::uint64_t log_time_ns,
+                             const std::string& json) {
   Impl& s = *impl_;
   auto payload = std::make_shared<const std::string>(json);
   std::vector<Outgoing> outs;
@@ -300,7 +309,8 @@ bool FoxgloveServer::publish(ChannelId channel, std::uint64_t log_time_ns, const
     for (const auto& [hdl, client] : s.clients) {
       const auto sub = client.subscription_of.find(channel);
       if (sub != client.subscription_of.end()) {
-        outs.push_back({hdl, protocol::messageData(sub->second, log_time_ns, *payload), websocketpp::frame::opcode::binary});
+        outs.push_back({hdl, protocol::messageData(sub->second, log_time_ns, *payload),
+                        websocketpp::frame::opcode::binary});
       }
     }
   }

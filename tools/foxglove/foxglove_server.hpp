@@ -23,9 +23,9 @@
 namespace sgraphs::foxglove {
 
 struct ServerOptions {
-  std::string address = "127.0.0.1";  // IPv4 or IPv6 address to listen on
-  int port = 0;                        // 0: an ephemeral port (port() tells which)
-  std::string name = "sgraphs";        // serverInfo.name
+  std::string address = "127.0.0.1";           // IPv4 or IPv6 address to listen on
+  int port = 0;                                // 0: an ephemeral port (port() tells which)
+  std::string name = "sgraphs";                // serverInfo.name
   std::size_t max_buffered_bytes = 16u << 20;  // per client; messages beyond it are dropped
 };
 

@@ -5,7 +5,8 @@
 namespace sgraphs::foxglove {
 
 FoxgloveView::FoxgloveView(const ViewOptions& options)
-    : server_(std::make_unique<FoxgloveServer>(ServerOptions{options.address, options.port, options.name})) {}
+    : server_(std::make_unique<FoxgloveServer>(
+          ServerOptions{options.address, options.port, options.name})) {}
 
 FoxgloveView::~FoxgloveView() = default;
 
@@ -19,13 +20,15 @@ void FoxgloveView::update(const std::vector<viz::Scene>& scenes) {
   // The channels of this update, by topic; a topic that several scenes draw on (/tf) is one.
   std::map<std::string, viz::FoxgloveChannel> wanted;
   for (const auto& scene : scenes) {
-    for (auto& channel : viz::foxgloveChannels(scene)) wanted.emplace(channel.topic, std::move(channel));
+    for (auto& channel : viz::foxgloveChannels(scene))
+      wanted.emplace(channel.topic, std::move(channel));
   }
 
   // Gone, or changed schema: unadvertise (a changed one is advertised again below).
   for (auto it = channels_.begin(); it != channels_.end();) {
     const auto want = wanted.find(it->first);
-    const bool same = want != wanted.end() && want->second.schema_name == it->second.channel.schema_name &&
+    const bool same = want != wanted.end() &&
+                      want->second.schema_name == it->second.channel.schema_name &&
                       want->second.schema == it->second.channel.schema;
     if (same) {
       ++it;

@@ -43,7 +43,7 @@ class FoxgloveView {
   };
 
   std::unique_ptr<FoxgloveServer> server_;
-  std::mutex mutex_;                           // update() from several threads in turn
+  std::mutex mutex_;                            // update() from several threads in turn
   std::map<std::string, Advertised> channels_;  // by topic
 };
 
