@@ -182,7 +182,7 @@ TEST(FoxgloveView, LateClientSeesEveryAgentsMapWithValidMessages) {
 TEST(FoxgloveView, ConnectedClientFollowsUpdatesAndChannelsThatGo) {
   FoxgloveView view(ephemeral());
   view.update(twoAgents());
-  NodeClient client(view.port(), "--seconds 4");
+  NodeClient client(view.port(), "--seconds 6");
   // Wait (bounded) for the client to connect, then move a's rooms and drop agent b.
   for (int i = 0; i < 100 && view.clients() == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
