@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
       foxglove = std::make_unique<sgraphs::foxglove::FoxgloveView>(
           sgraphs::foxglove::ViewOptions{o.bind, o.foxglove_port, "sgraphs-monitor"});
     } catch (const std::exception& e) {
-      std::cerr << "sgraphs-monitor: cannot start: foxglove: " << e.what() << '\n';
+      std::cerr << "sgraphs-monitor: cannot start: " << e.what() << '\n';
       return kExitFailedStart;
     }
   }
