@@ -7,30 +7,17 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "agent/daemon/config.hpp"
 #include "agent/daemon/daemon.hpp"
 #include "agent/input/source_factory.hpp"
+#include "common/stop_signal.hpp"
 
 namespace {
 
 constexpr int kExitBadConfig = 2;
 constexpr int kExitFailedStart = 3;
-
-std::atomic<bool> g_stop{false};
-
-void onSignal(int) { g_stop.store(true); }
-
-void installSignalHandlers() {
-  struct sigaction action {};
-  action.sa_handler = onSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 std::string hostName() {
   char name[256] = {};
@@ -81,13 +68,13 @@ int main(int argc, char** argv) {
   auto config = std::move(*loaded.config);
   if (config.agent.name.empty()) config.agent.name = hostName();
   setUpLogging(config);
-  installSignalHandlers();
+  sgraphs::installStopSignals();
 
   std::unique_ptr<sgraphs::agent::Daemon> daemon;
   try {
     std::unique_ptr<sgraphs::input::SensorSource> source;
     try {
-      source = sgraphs::input::makeSensorSource(config.input, config.dds, &g_stop);
+      source = sgraphs::input::makeSensorSource(config.input, config.dds, &sgraphs::stopRequested());
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string("input: ") + e.what());
     }
@@ -96,7 +83,7 @@ int main(int argc, char** argv) {
     spdlog::error("failed to start: {}", e.what());
     return kExitFailedStart;
   }
-  daemon->run(g_stop);
+  daemon->run(sgraphs::stopRequested());
   const std::string input_error = daemon->inputError();
   daemon.reset();
   if (!input_error.empty()) {

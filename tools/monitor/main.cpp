@@ -7,8 +7,6 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <ctime>
 #include <fstream>
 #include <iostream>
@@ -17,6 +15,7 @@
 #include <thread>
 
 #include "agent/daemon/config.hpp"
+#include "common/stop_signal.hpp"
 #include "tools/monitor/fleet_json.hpp"
 #include "tools/monitor/fleet_reader.hpp"
 #include "tools/monitor/http_server.hpp"
@@ -31,17 +30,6 @@ namespace {
 constexpr int kExitNoAgent = 1;
 constexpr int kExitBadConfig = 2;
 constexpr int kExitFailedStart = 3;
-
-std::atomic<bool> g_stop{false};
-void onSignal(int) { g_stop.store(true); }
-
-void installSignalHandlers() {
-  struct sigaction action {};
-  action.sa_handler = onSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 std::string clockText() {
   const std::time_t now = std::time(nullptr);
@@ -139,7 +127,7 @@ int main(int argc, char** argv) {
     return kExitBadConfig;
   }
 #endif
-  installSignalHandlers();
+  sgraphs::installStopSignals();
   const int domain = config.dds.domain_id;
   const double stale_after_s = std::max(3.0, 1.5 * config.dds.liveliness_lease_s);
   sgraphs::monitor::SharedFleet fleet(stale_after_s);
@@ -181,7 +169,7 @@ int main(int argc, char** argv) {
   bool seen = false;
   int exit_code = 0;
   std::string farewell;
-  while (!g_stop.load()) {
+  while (!sgraphs::stopRequested().load()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     const double now_s = reader->now();
     if (now_s < next_refresh_s) continue;
