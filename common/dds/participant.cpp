@@ -273,4 +273,14 @@ fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type)
   return topic;
 }
 
+std::string guidPrefixText(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+  static const char* digits = "0123456789abcdef";
+  std::string text;
+  for (const auto b : prefix.value) {
+    text += digits[b >> 4];
+    text += digits[b & 15];
+  }
+  return text;
+}
+
 }  // namespace sgraphs::dds

@@ -24,6 +24,9 @@ namespace sgraphs::dds {
 // Name of the flow controller that bulk topics publish through.
 inline constexpr const char* kBulkFlowController = "sgraphs_bulk";
 
+// A GUID prefix as 24 lower-case hex digits (as logs and captures show participants).
+std::string guidPrefixText(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
+
 // Writers publish in the partition of one agent, `agent` (empty = the default partition);
 // readers take every partition, and a received sample's writer partition is known
 // (writerPartition), so a sample that speaks for another agent can be told apart (partitionOf).

@@ -8,7 +8,7 @@ endif()
 if(TARGET sgraphs-monitor AND TARGET sgraphs-agent AND TARGET sgraphs-sim)
   find_package(yaml-cpp REQUIRED)
   sgraphs_add_test(monitor_integration_tests SOURCES monitor_test.cpp
-                   LIBS sgraphs_launch sgraphs_viz fastrtps yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+                   LIBS sgraphs_launch sgraphs_viz sgraphs_dds fastrtps yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
                    LABELS integration)
   target_include_directories(monitor_integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(monitor_integration_tests sgraphs-monitor sgraphs-agent sgraphs-sim)

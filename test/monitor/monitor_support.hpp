@@ -25,6 +25,8 @@
 #include <thread>
 #include <vector>
 
+#include "common/dds/participant.hpp"
+
 extern char** environ;
 
 namespace sgraphs::test {
@@ -105,11 +107,11 @@ class DiscoveryWatcher : public eprosima::fastdds::dds::DomainParticipantListene
 
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
-    record(writers_, prefixText(info.info.guid().guidPrefix), info.info.topicName().to_string());
+    record(writers_, dds::guidPrefixText(info.info.guid().guidPrefix), info.info.topicName().to_string());
   }
   void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
-    record(readers_, prefixText(info.info.guid().guidPrefix), info.info.topicName().to_string());
+    record(readers_, dds::guidPrefixText(info.info.guid().guidPrefix), info.info.topicName().to_string());
   }
 
   // Topics of the writers / readers the participant of that prefix (24 hex digits) announced.
@@ -126,15 +128,6 @@ class DiscoveryWatcher : public eprosima::fastdds::dds::DomainParticipantListene
 
  private:
   using Table = std::map<std::string, std::set<std::string>>;
-  static std::string prefixText(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
-    std::string text;
-    char byte[3];
-    for (const auto b : prefix.value) {
-      std::snprintf(byte, sizeof(byte), "%02x", static_cast<unsigned>(b));
-      text += byte;
-    }
-    return text;
-  }
   void record(Table& table, const std::string& prefix, const std::string& topic) {
     std::lock_guard<std::mutex> lock(mutex_);
     table[prefix].insert(topic);

@@ -1,6 +1,5 @@
 #include "tools/monitor/fleet_reader.hpp"
 
-#include <cstdio>
 
 #include "agent/daemon/transport.hpp"
 #include "common/dds/endpoint.hpp"
@@ -139,14 +138,7 @@ double FleetReader::now() const {
 }
 
 std::string FleetReader::guidPrefix() const {
-  const auto& prefix = participant_->get()->guid().guidPrefix;
-  std::string text;
-  char byte[3];
-  for (const auto b : prefix.value) {
-    std::snprintf(byte, sizeof(byte), "%02x", static_cast<unsigned>(b));
-    text += byte;
-  }
-  return text;
+  return dds::guidPrefixText(participant_->get()->guid().guidPrefix);
 }
 
 }  // namespace sgraphs::monitor
