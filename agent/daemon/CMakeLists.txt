@@ -3,8 +3,8 @@ find_package(CLI11 REQUIRED)
 
 # The defaults are the config structs' initialisers; config_keys.cpp is the one table of keys
 # (configs/agent.yaml is its output, checked by test/agent/config_test.cpp).
-add_library(sgraphs_agent_config config.cpp config_keys.cpp config_keys_fleet.cpp config_keys_views.cpp
-            config_checks.cpp)
+add_library(sgraphs_agent_config config.cpp config_keys.cpp config_keys_fleet.cpp config_keys_broker.cpp
+            config_keys_views.cpp config_checks.cpp)
 target_include_directories(sgraphs_agent_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sgraphs_agent_config PUBLIC sgraphs_dds sgraphs_slam sgraphs_broker
                       sgraphs_lidar_odometry yaml-cpp)

@@ -56,6 +56,8 @@ struct ConfigSection {
 // The keys of the inter-robot sections (config_keys_fleet.cpp).
 std::vector<ConfigKey> fusionKeys(fusion::FusionConfig& f);
 std::vector<ConfigKey> securityKeys(dds::SecurityConfig& s);
+// The Graph Broker's keys (config_keys_broker.cpp).
+std::vector<ConfigKey> brokerKeys(broker::BrokerConfig& b);
 // The keys of the live views (config_keys_views.cpp).
 std::vector<ConfigKey> ros2Keys(Ros2Section& r);
 
