@@ -18,7 +18,7 @@ target_link_libraries(sgraphs_ros2_view PUBLIC sgraphs_viz sgraphs_dds sgraphs_r
                       PRIVATE sgraphs_ros2_live spdlog::spdlog)
 sgraphs_warnings(sgraphs_ros2_view)
 
-add_library(sgraphs_agent_daemon daemon.cpp daemon_state.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp
+add_library(sgraphs_agent_daemon daemon.cpp daemon_state.cpp daemon_outputs.cpp transport.cpp peer_table.cpp inbox.cpp synthetic.cpp
             publisher.cpp output_writer.cpp fault_stats.cpp
             session.cpp wire.cpp state_store.cpp)
 # The map as the views draw it (common/viz).
