@@ -5,8 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <vector>
 #include <limits>
 
+#include "agent/input/ros/cdr.hpp"
 #include "agent/input/ros/input_error.hpp"
 #include "test/input/ros_fixtures.hpp"
 
@@ -159,6 +163,25 @@ TEST(PointCloud2, ErrorsNameWhatIsWrong) {
   PointCloud2 short_row = test::xyzCloud({{1, 2, 3}, {4, 5, 6}}, 1.0);
   short_row.row_step = 16;
   expectError(short_row, "row_step 16 is shorter than width * point_step = 32");
+}
+
+// Inputs the fuzzer found (fuzz/regressions/fuzz_ros_recording): CDR clouds of zero width that
+// claim up to 2^32 - 3 rows. They are empty clouds, decoded as such without walking the rows
+// (walking them took minutes).
+TEST(PointCloud2, ZeroWidthWithBillionsOfRowsIsAnEmptyCloud) {
+  for (const char* name : {"empty_rows_1", "empty_rows_2", "empty_rows_3"}) {
+    std::ifstream in(std::string(SGRAPHS_SOURCE_DIR) + "/fuzz/regressions/fuzz_ros_recording/" + name,
+                     std::ios::binary);
+    const std::vector<std::uint8_t> input((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(input.size(), 1u) << name;
+    ASSERT_EQ(input[0] % 3, 0) << name << ": the fuzzer's mode byte is not 'a CDR cloud'";
+    const PointCloud2 cloud = decodePointCloud2Cdr(input.data() + 1, input.size() - 1, name);
+    EXPECT_EQ(cloud.width, 0u) << name;
+    EXPECT_GT(cloud.height, 800000000u) << name;
+    const DecodedCloud decoded = decodePointCloud2(cloud, name);
+    EXPECT_TRUE(decoded.scan.points_sensor.empty()) << name;
+    EXPECT_EQ(decoded.dropped, 0u) << name;
+  }
 }
 
 }  // namespace

@@ -113,6 +113,8 @@ DecodedCloud decodePointCloud2(const PointCloud2& cloud, const std::string& wher
   checkLayout(cloud, where);
 
   DecodedCloud out;
+  // No point (a zero width or height): nothing to read, however many empty rows it claims.
+  if (cloud.width == 0 || cloud.height == 0) return out;
   const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;
   out.scan.points_sensor.reserve(n);
   if (time) out.scan.time_s.reserve(n);
