@@ -5,24 +5,12 @@
 #include <cerrno>
 #include <cstring>
 
+#include "common/mcap_format.hpp"
+
 namespace sgraphs::viz {
 namespace {
 
-constexpr char kMagic[8] = {'\x89', 'M', 'C', 'A', 'P', '0', '\r', '\n'};
-
-enum Op : std::uint8_t {
-  kHeader = 0x01,
-  kFooter = 0x02,
-  kSchema = 0x03,
-  kChannel = 0x04,
-  kMessage = 0x05,
-  kChunk = 0x06,
-  kMessageIndex = 0x07,
-  kChunkIndex = 0x08,
-  kStatistics = 0x0B,
-  kSummaryOffset = 0x0E,
-  kDataEnd = 0x0F,
-};
+using namespace sgraphs::mcap;
 
 // Little-endian serialisation of the spec's field types into a byte string.
 template <typename T>
@@ -70,7 +58,7 @@ McapWriter::McapWriter(const std::string& path, McapWriterOptions options)
   }
   file_.reset(std::fopen(path.c_str(), "wb"));
   if (!file_) throw McapWriteError(path_ + ": cannot open for writing: " + std::strerror(errno));
-  std::string start(kMagic, sizeof(kMagic));
+  std::string start(reinterpret_cast<const char*>(kMagic), sizeof(kMagic));
   std::string header;
   putString(header, "");  // profile: none of the well-known ones
   putString(header, options_.library);
@@ -310,7 +298,7 @@ void McapWriter::close() {
   put<std::uint64_t>(tail, summary_offset_start);
   put<std::uint32_t>(tail,
                      crc32(tail.data(), tail.size()));  // summary start .. summary_offset_start
-  tail.append(kMagic, sizeof(kMagic));
+  tail.append(reinterpret_cast<const char*>(kMagic), sizeof(kMagic));
   append(tail);
   if (std::fclose(file_.release()) != 0) fail(std::string("close failed: ") + std::strerror(errno));
 }

@@ -9,21 +9,18 @@
 #include "agent/input/ros/cdr.hpp"
 #include "agent/input/ros/input_error.hpp"
 #include "common/crc32.hpp"
+#include "common/mcap_format.hpp"
 
 namespace sgraphs::input::ros {
 
 namespace {
 
-constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
-constexpr std::size_t kRecordPrefix = 9;                   // opcode u8, content length u64
+using namespace sgraphs::mcap;
+
 constexpr std::size_t kFooterRecord = kRecordPrefix + 20;  // summary_start, offset_start, crc
 // Larger chunks are refused rather than allocated (a corrupt length must not exhaust memory).
 constexpr std::uint64_t kMaxRecordBytes = std::uint64_t{1} << 31;
 
-enum Op : std::uint8_t {
-  kHeader = 0x01, kFooter = 0x02, kSchema = 0x03, kChannel = 0x04, kMessage = 0x05,
-  kChunk = 0x06, kStatistics = 0x0B, kDataEnd = 0x0F,
-};
 
 // A bounds-checked little-endian cursor over one record's content.
 class Cursor {
