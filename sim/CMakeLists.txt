@@ -2,6 +2,7 @@
 # agent's input interface, agent/input/sensor_source.hpp, which its sources implement).
 add_library(sgraphs_sim
   scenario.cpp
+  scenario_effects.cpp
   building.cpp
   box_world.cpp
   lidar.cpp
