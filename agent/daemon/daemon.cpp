@@ -115,41 +115,40 @@ void Daemon::run(const std::atomic<bool>& stop) {
   publishSynthetic();
   // With no input to play, the input has ended at once; a bare peer serves until signalled.
   if (!session_) input_ended_s_ = uptime();
-  auto next_broker = std::chrono::steady_clock::now();
-  const auto status_period = std::chrono::duration<double>(config_.agent.status_period_s);
-  auto next_tick = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  // The instant `seconds` after `from`, on the loop's clock.
+  const auto after = [](Clock::time_point from, double seconds) {
+    return from + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  };
+  auto next_broker = Clock::now();
+  auto next_tick = Clock::now();
   auto next_stats = next_tick;
   auto next_view = next_tick;
-  auto next_state = next_tick + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(config_.agent.state_period_s));
+  auto next_state = after(next_tick, config_.agent.state_period_s);
   while (!stop.load()) {
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = Clock::now();
     if (now >= next_tick) {
       onTick();
-      next_tick = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(status_period);
+      next_tick = after(now, config_.agent.status_period_s);
     }
     if (session_ && now >= next_broker) {
       if (config_.input.rate > 0.0) session_->clockAt(replayClock());
       session_->brokerRound(session_->robotTime());
       if (session_->takeMilestone()) saveState();
-      next_broker = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(config_.publish.broker_period_s));
+      next_broker = after(now, config_.publish.broker_period_s);
     }
     playInput();
     if (now >= next_stats) {
       writeOutputs();
-      next_stats = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(config_.agent.stats_period_s));
+      next_stats = after(now, config_.agent.stats_period_s);
     }
     if (ros2_view_ && now >= next_view) {
       publishViews();
-      next_view = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(config_.ros2.period_s));
+      next_view = after(now, config_.ros2.period_s);
     }
     if (state_store_ && now >= next_state) {
       saveState();
-      next_state = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(config_.agent.state_period_s));
+      next_state = after(now, config_.agent.state_period_s);
     }
     if (lingeredEnough() || !input_error_.empty()) break;
     // Wait for events until the next thing is due; while replaying as fast as possible or
