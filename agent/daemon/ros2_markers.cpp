@@ -157,4 +157,39 @@ nav_msgs::msg::dds_::Path_ ros2Path(const viz::Scene& scene, const std::string& 
   return path;
 }
 
+std::optional<std::vector<std::pair<double, Eigen::Isometry3d>>> pathPoses(
+    const nav_msgs::msg::dds_::Path_& path, const std::string& frame, std::string& error) {
+  if (path.header_().frame_id_() != frame) {
+    error = "in another frame";
+    return std::nullopt;
+  }
+  std::vector<std::pair<double, Eigen::Isometry3d>> poses;
+  poses.reserve(path.poses_().size());
+  for (const geo::PoseStamped_& stamped : path.poses_()) {
+    const std::string& pose_frame = stamped.header_().frame_id_();
+    if (!pose_frame.empty() && pose_frame != frame) {
+      error = "in another frame";
+      return std::nullopt;
+    }
+    const auto& p = stamped.pose_().position_();
+    const auto& o = stamped.pose_().orientation_();
+    const Eigen::Vector3d position(p.x_(), p.y_(), p.z_());
+    const Eigen::Quaterniond q(o.w_(), o.x_(), o.y_(), o.z_());
+    if (!position.allFinite() || !q.coeffs().allFinite()) {
+      error = "not finite";
+      return std::nullopt;
+    }
+    if (std::abs(q.norm() - 1.0) > kPathQuaternionTolerance) {
+      error = "not a unit quaternion";
+      return std::nullopt;
+    }
+    const auto& stamp = stamped.header_().stamp_();
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = q.normalized().toRotationMatrix();
+    T.translation() = position;
+    poses.emplace_back(stamp.sec_() + 1e-9 * stamp.nanosec_(), T);
+  }
+  return poses;
+}
+
 }  // namespace sgraphs::agent

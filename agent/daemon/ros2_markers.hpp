@@ -12,7 +12,10 @@
 //   <agent>/walls   one LINE_LIST (id 0) with each wall's outline: floor and top edges, both ends
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/viz/scene.hpp"
 #include "idl/ros2/ros2_messages.h"
@@ -34,5 +37,14 @@ visualization_msgs::msg::dds_::MarkerArray_ ros2MarkerArray(const viz::Scene& sc
 // The trajectory of `agent` in the scene (no poses when it has none); each pose stamped with
 // its robot time, in Scene::frame.
 nav_msgs::msg::dds_::Path_ ros2Path(const viz::Scene& scene, const std::string& agent);
+
+// A Path's poses (robot time, T_frame_base), read back as ros2Path wrote them. nullopt, with the
+// reason in `error` ("in another frame", "not finite", "not a unit quaternion"), for a path not
+// in `frame` (its header's or a pose's; an empty pose frame is the path's), a number not
+// finite, or an orientation whose quaternion is not of unit length within
+// kPathQuaternionTolerance (the kept ones are normalised).
+inline constexpr double kPathQuaternionTolerance = 1e-3;
+std::optional<std::vector<std::pair<double, Eigen::Isometry3d>>> pathPoses(
+    const nav_msgs::msg::dds_::Path_& path, const std::string& frame, std::string& error);
 
 }  // namespace sgraphs::agent

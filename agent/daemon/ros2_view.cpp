@@ -39,16 +39,6 @@ fdds::DataWriterQos viewWriterQos() {
   return qos;
 }
 
-// The DDS topic of the ROS 2 topic /sgraphs/<agent>/<what>.
-std::string viewTopic(const std::string& agent, const std::string& what) {
-  try {
-    return input::ros::ros2DdsTopic("/sgraphs/" + agent + "/" + what, "agent.name");
-  } catch (const input::InputError& e) {
-    throw std::runtime_error(std::string("ros2.enabled: ") + e.what() +
-                             "; ROS 2 names allow letters, digits and _");
-  }
-}
-
 // A writer of one view topic; its listener only counts matched readers and logs them.
 template <class PubSubType>
 class ViewWriter : public fdds::DataWriterListener {
@@ -103,12 +93,21 @@ using PathWriter = ViewWriter<nav_msgs::msg::dds_::Path_PubSubType>;
 
 }  // namespace
 
+std::string ros2ViewTopic(const std::string& agent, const std::string& what) {
+  try {
+    return input::ros::ros2DdsTopic("/sgraphs/" + agent + "/" + what, "agent.name");
+  } catch (const input::InputError& e) {
+    throw std::runtime_error(std::string("ros2.enabled: ") + e.what() +
+                             "; ROS 2 names allow letters, digits and _");
+  }
+}
+
 class Ros2View::Impl {
  public:
   Impl(const dds::DdsConfig& dds, const std::string& agent)
       : agent_(agent),
-        map_topic_(viewTopic(agent, "map")),
-        path_topic_(viewTopic(agent, "path")),
+        map_topic_(ros2ViewTopic(agent, "map")),
+        path_topic_(ros2ViewTopic(agent, "path")),
         participant_(dds, "sgraphs-ros2-view"),
         map_(participant_, map_topic_),
         path_(participant_, path_topic_) {

@@ -29,6 +29,10 @@ struct Ros2ViewCounters {
   std::uint64_t readers = 0;    // matched readers now, both topics
 };
 
+// The DDS topic of agent `agent`'s view `what` ("map", "path"): rt/sgraphs/<agent>/<what>.
+// Throws std::runtime_error naming agent.name when `agent` makes no ROS 2 topic name.
+std::string ros2ViewTopic(const std::string& agent, const std::string& what);
+
 class Ros2View {
  public:
   // Throws std::runtime_error naming agent.name when `agent` makes no ROS 2 topic name, or

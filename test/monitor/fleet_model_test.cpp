@@ -134,6 +134,57 @@ TEST_F(ChainFleet, MergedSceneDrawsReachableRoomsInTheReferenceFrame) {
   EXPECT_TRUE(own.transforms.empty());
 }
 
+TEST_F(ChainFleet, TrajectoriesAreDrawnInTheReferenceFrame) {
+  TrajectoryUpdate c{"c", {{1.0, pose(1.0, 2.0, 0.0)}, {2.0, pose(3.0, 2.0, 90.0)}}};
+  model.onTrajectory(c);
+  const viz::Scene scene = model.mergedScene("a", 12.0);
+  ASSERT_EQ(scene.trajectories.size(), 1u);
+  const viz::SceneTrajectory& t = scene.trajectories.front();
+  EXPECT_EQ(t.agent, "c");
+  ASSERT_EQ(t.poses.size(), 2u);
+  const Eigen::Isometry3d T_a_c = T_a_b * T_c_b.inverse();
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_DOUBLE_EQ(t.poses[i].first, c.poses[i].first);
+    expectNear(t.poses[i].second, T_a_c * c.poses[i].second, 1e-12);
+  }
+  const viz::Scene own = model.agentScene("c", 12.0);
+  ASSERT_EQ(own.trajectories.size(), 1u);
+  expectNear(own.trajectories[0].poses[1].second, pose(3.0, 2.0, 90.0));
+  EXPECT_EQ(fleetJson(model, "a", 0.0)["agents"][2]["trajectory_poses"], 2);
+  EXPECT_EQ(sceneJson(scene)["trajectories"][0]["points"].size(), 2u);
+  // A new incarnation of c drops its old path with its old map.
+  model.onStatus(status("c", "mapping", 8), 1.0);
+  EXPECT_TRUE(model.mergedScene("a", 12.0).trajectories.empty());
+}
+
+TEST(FleetModel, PathOfAnAgentNotSeenOnTheFleetTopicsIsIgnored) {
+  FleetModel model;
+  model.onTrajectory({"ghost", {{0.0, Eigen::Isometry3d::Identity()}}});
+  EXPECT_TRUE(model.agents().empty());
+}
+
+TEST(FleetModel, LongPathIsThinnedEvenlyKeepingBothEnds) {
+  FleetModel model;
+  model.onStatus(status("a", "mapping"), 0.0);
+  TrajectoryUpdate t{"a", {}};
+  const std::size_t n = 3 * kMaxTrajectoryPoses + 7;
+  for (std::size_t i = 0; i < n; ++i) t.poses.emplace_back(static_cast<double>(i), pose(0.01 * i, 0.0, 0.0));
+  model.onTrajectory(t);
+  const auto& kept = model.agents().at("a").trajectory;
+  ASSERT_EQ(kept.size(), kMaxTrajectoryPoses);
+  EXPECT_EQ(kept.front().first, 0.0);
+  EXPECT_EQ(kept.back().first, static_cast<double>(n - 1));
+  // Evenly: every step between kept poses is 3 or 4 of the path's.
+  for (std::size_t i = 1; i < kept.size(); ++i) {
+    const double step = kept[i].first - kept[i - 1].first;
+    EXPECT_TRUE(step == 3.0 || step == 4.0) << i << ": " << step;
+  }
+  // A short one is kept whole.
+  t.poses.resize(10);
+  model.onTrajectory(t);
+  EXPECT_EQ(model.agents().at("a").trajectory.size(), 10u);
+}
+
 TEST(FleetModel, AgentsThatAreNotReachableAreNotMerged) {
   FleetModel model;
   model.onRoom(room("a", 0, 0, 0, 2, 2), 0.0);

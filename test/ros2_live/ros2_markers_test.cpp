@@ -116,6 +116,39 @@ TEST(Ros2Markers, PathIsTheTrajectoryOfOneAgent) {
   EXPECT_TRUE(ros2Path(scene, "c").poses_().empty());
 }
 
+TEST(Ros2Markers, PathReadsBackAsItsPoses) {
+  const viz::Scene scene = twoAgentScene();
+  std::string error;
+  const auto poses = pathPoses(ros2Path(scene, "b"), "a/map", error);
+  ASSERT_TRUE(poses) << error;
+  const auto& want = scene.trajectories[1].poses;
+  ASSERT_EQ(poses->size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_NEAR((*poses)[i].first, want[i].first, 1e-9);
+    EXPECT_LE(((*poses)[i].second.matrix() - want[i].second.matrix()).cwiseAbs().maxCoeff(), 1e-12) << i;
+  }
+}
+
+TEST(Ros2Markers, PathOfAnotherFrameOrWithBadPosesIsRefused) {
+  const viz::Scene scene = twoAgentScene();
+  std::string error;
+  EXPECT_FALSE(pathPoses(ros2Path(scene, "a"), "b/map", error));
+  EXPECT_EQ(error, "in another frame");
+  auto path = ros2Path(scene, "a");
+  path.poses_()[2].header_().frame_id_("b/map");
+  EXPECT_FALSE(pathPoses(path, "a/map", error));
+  EXPECT_EQ(error, "in another frame");
+  path.poses_()[2].header_().frame_id_("");  // a pose without a frame is in the path's
+  EXPECT_TRUE(pathPoses(path, "a/map", error));
+  path.poses_()[3].pose_().position_().y_(std::nan(""));
+  EXPECT_FALSE(pathPoses(path, "a/map", error));
+  EXPECT_EQ(error, "not finite");
+  path = ros2Path(scene, "a");
+  path.poses_()[1].pose_().orientation_().w_(2.0);
+  EXPECT_FALSE(pathPoses(path, "a/map", error));
+  EXPECT_EQ(error, "not a unit quaternion");
+}
+
 TEST(Ros2Markers, RosTimeSplitsSecondsAndClampsBadStamps) {
   EXPECT_EQ(rosTime(1.5).sec_(), 1);
   EXPECT_EQ(rosTime(1.5).nanosec_(), 500000000u);

@@ -8,8 +8,9 @@ target_include_directories(sgraphs_monitor_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sgraphs_monitor_model PUBLIC sgraphs_viz Eigen3::Eigen nlohmann_json::nlohmann_json)
 sgraphs_warnings(sgraphs_monitor_model)
 
-add_library(sgraphs_monitor_edge fleet_reader.cpp http_server.cpp)
-target_link_libraries(sgraphs_monitor_edge PUBLIC sgraphs_monitor_model sgraphs_dds Threads::Threads)
+add_library(sgraphs_monitor_edge fleet_reader.cpp path_reader.cpp http_server.cpp)
+target_link_libraries(sgraphs_monitor_edge PUBLIC sgraphs_monitor_model sgraphs_dds Threads::Threads
+                      PRIVATE sgraphs_ros2_view sgraphs_ros2_idl spdlog::spdlog)
 sgraphs_warnings(sgraphs_monitor_edge)
 
 add_executable(sgraphs-monitor main.cpp)

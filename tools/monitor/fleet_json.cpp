@@ -17,7 +17,7 @@ double yawDeg(const Eigen::Isometry3d& T) {
 }  // namespace
 
 Json sceneJson(const viz::Scene& scene) {
-  Json rooms = Json::array(), walls = Json::array(), transforms = Json::array();
+  Json rooms = Json::array(), walls = Json::array(), trajectories = Json::array(), transforms = Json::array();
   for (const auto& r : scene.rooms) {
     rooms.push_back({{"agent", r.agent}, {"id", r.id}, {"kind", r.kind}, {"centre", vec(r.centre)},
                      {"size_x_m", r.size_x_m}, {"size_y_m", r.size_y_m}, {"yaw_rad", r.yaw_rad},
@@ -28,6 +28,11 @@ Json sceneJson(const viz::Scene& scene) {
                      {"z_min_m", w.z_min_m}, {"z_max_m", w.z_max_m},
                      {"colour", viz::agentColourHex(w.agent)}});
   }
+  for (const auto& t : scene.trajectories) {
+    Json points = Json::array();
+    for (const auto& [stamp_s, T_frame_base] : t.poses) points.push_back(vec(T_frame_base.translation()));
+    trajectories.push_back({{"agent", t.agent}, {"colour", viz::agentColourHex(t.agent)}, {"points", points}});
+  }
   for (const auto& t : scene.transforms) {
     const Eigen::Quaterniond q(t.T_parent_child.rotation());
     transforms.push_back({{"parent", t.parent}, {"child", t.child},
@@ -35,7 +40,7 @@ Json sceneJson(const viz::Scene& scene) {
                           {"rotation_xyzw", Json::array({q.x(), q.y(), q.z(), q.w()})}});
   }
   return {{"frame", scene.frame}, {"stamp_s", scene.stamp_s}, {"rooms", rooms}, {"walls", walls},
-          {"transforms", transforms}};
+          {"trajectories", trajectories}, {"transforms", transforms}};
 }
 
 Json fleetJson(const FleetModel& model, const std::string& reference, double now_s) {
@@ -61,6 +66,7 @@ Json fleetJson(const FleetModel& model, const std::string& reference, double now
                       {"keyframes", s.keyframes}, {"rooms", s.rooms}, {"planes", s.planes},
                       {"peers", s.peers}, {"samples_rejected", s.samples_rejected},
                       {"rooms_seen", view.rooms.size()}, {"planes_seen", view.planes.size()},
+                      {"trajectory_poses", view.trajectory.size()},
                       {"linked", model.linkedPeers(name)}, {"alignments", alignments},
                       {"topics", topics}});
   }

@@ -30,6 +30,7 @@ void FleetModel::onStatus(const StatusUpdate& s, double now_s) {
     view.rooms.clear();
     view.planes.clear();
     view.alignments.clear();
+    view.trajectory.clear();
   }
   view.status = s;
   view.has_status = true;
@@ -51,6 +52,22 @@ void FleetModel::onAlignment(const AlignmentUpdate& a, double now_s) {
   auto& alignments = touch(a.self_agent, now_s).alignments;
   auto it = alignments.find(a.peer_agent);
   if (it == alignments.end() || a.revision >= it->second.revision) alignments[a.peer_agent] = a;
+}
+
+void FleetModel::onTrajectory(const TrajectoryUpdate& t) {
+  const auto it = agents_.find(t.agent);
+  if (it == agents_.end()) return;
+  auto& kept = it->second.trajectory;
+  kept.clear();
+  const std::size_t n = t.poses.size();
+  if (n <= kMaxTrajectoryPoses) {
+    kept = t.poses;
+    return;
+  }
+  // Pose i of the kept ones is pose round(i (n - 1) / (m - 1)) of the path.
+  const std::size_t m = kMaxTrajectoryPoses;
+  kept.reserve(m);
+  for (std::size_t i = 0; i < m; ++i) kept.push_back(t.poses[(i * (n - 1) + (m - 1) / 2) / (m - 1)]);
 }
 
 void FleetModel::onTraffic(const std::string& agent, const std::string& topic,
@@ -171,7 +188,7 @@ std::optional<viz::SceneWall> wallOf(const PlaneUpdate& plane) {
 
 namespace {
 
-// `view`'s rooms and walls moved into a frame by T_frame_map.
+// `view`'s rooms, walls and trajectory moved into a frame by T_frame_map.
 void drawAgent(const AgentView& view, const Eigen::Isometry3d& T_frame_map, viz::Scene& scene) {
   const double yaw = yawOf(T_frame_map);
   for (const auto& [id, room] : view.rooms) {
@@ -195,6 +212,13 @@ void drawAgent(const AgentView& view, const Eigen::Isometry3d& T_frame_map, viz:
     wall->z_max_m += z_shift;
     scene.walls.push_back(*wall);
   }
+  if (view.trajectory.empty()) return;
+  viz::SceneTrajectory trajectory;
+  trajectory.agent = view.name;
+  trajectory.poses.reserve(view.trajectory.size());
+  for (const auto& [stamp_s, T_map_base] : view.trajectory)
+    trajectory.poses.emplace_back(stamp_s, T_frame_map * T_map_base);
+  scene.trajectories.push_back(std::move(trajectory));
 }
 
 }  // namespace

@@ -48,6 +48,13 @@ struct PlaneUpdate {
   Eigen::Vector3d extent_min_map = Eigen::Vector3d::Zero(), extent_max_map = Eigen::Vector3d::Zero();
 };
 
+// nav_msgs/Path of `agent` (its ROS 2 view, rt/sgraphs/<agent>/path): the whole trajectory so
+// far, each pose T_map_base in its map frame with its robot time.
+struct TrajectoryUpdate {
+  std::string agent;
+  std::vector<std::pair<double, Eigen::Isometry3d>> poses;
+};
+
 // Alignment: `self_agent`'s estimate of T_self_peer (peer's map frame into its own).
 struct AlignmentUpdate {
   std::string self_agent, peer_agent;
@@ -66,6 +73,7 @@ struct AgentView {
   std::map<std::uint64_t, RoomUpdate> rooms;
   std::map<std::uint64_t, PlaneUpdate> planes;
   std::map<std::string, AlignmentUpdate> alignments;  // by peer
+  std::vector<std::pair<double, Eigen::Isometry3d>> trajectory;  // the latest path, thinned
   std::map<std::string, RateMeter> traffic;           // by topic: the samples it wrote
 };
 
@@ -76,6 +84,10 @@ struct Chain {
   Eigen::Isometry3d T_from_to = Eigen::Isometry3d::Identity();
   bool direct() const { return path.size() == 2; }
 };
+
+// The most poses of one trajectory a scene holds: a view needs no more, and a long run's path
+// stays a few hundred KB of JSON per refresh.
+inline constexpr std::size_t kMaxTrajectoryPoses = 2000;
 
 class FleetModel {
  public:
@@ -88,6 +100,10 @@ class FleetModel {
   void onRoom(const RoomUpdate& r, double now_s);
   void onPlane(const PlaneUpdate& p, double now_s);
   void onAlignment(const AlignmentUpdate& a, double now_s);
+  // Replaces a known agent's trajectory (a path comes whole) with at most kMaxTrajectoryPoses of
+  // its poses, evenly spread, the first and last kept. A path of an agent not known from the
+  // fleet topics is ignored: it says nothing about who is alive.
+  void onTrajectory(const TrajectoryUpdate& t);
   // One accepted sample of `serialized_bytes` CDR bytes on `topic`, written by `agent`.
   void onTraffic(const std::string& agent, const std::string& topic, std::uint64_t serialized_bytes,
                  double now_s);
@@ -111,7 +127,7 @@ class FleetModel {
   // The agent linked to most others (ties: the smallest name); "" with no agent.
   std::string referenceAgent() const;
 
-  // One agent's rooms and walls in its own map frame (no transforms).
+  // One agent's rooms, walls and trajectory in its own map frame (no transforms).
   viz::Scene agentScene(const std::string& agent, double stamp_s) const;
   // Every agent reachable from `reference`, drawn in reference's map frame; the transforms are
   // reference -> each reachable agent.

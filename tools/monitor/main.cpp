@@ -19,6 +19,7 @@
 #include "tools/monitor/fleet_json.hpp"
 #include "tools/monitor/fleet_reader.hpp"
 #include "tools/monitor/http_server.hpp"
+#include "tools/monitor/path_reader.hpp"
 #include "tools/monitor/terminal_view.hpp"
 #include "tools/monitor/web_page.hpp"
 #ifdef SGRAPHS_MONITOR_FOXGLOVE
@@ -52,6 +53,7 @@ struct Options {
 struct Snapshot {
   std::string reference, table, log_lines, fleet_json, scene_json;
   std::vector<sgraphs::viz::Scene> scenes;  // the merged one, then every other agent's own
+  std::vector<std::string> names;           // every agent seen
   std::size_t agents = 0, alive = 0;
 };
 
@@ -66,6 +68,7 @@ Snapshot snapshot(sgraphs::monitor::SharedFleet& fleet, const Options& options, 
   s.log_lines = m::fleetLogLines(model, s.reference, now_s);
   s.fleet_json = m::fleetJson(model, s.reference, now_s).dump();
   s.agents = model.agents().size();
+  for (const auto& [name, view] : model.agents()) s.names.push_back(name);
   s.alive = model.aliveCount(now_s);
   if (scenes) {
     // Stamped with the latest robot time an agent reported. The merged scene is drawn in the
@@ -85,9 +88,11 @@ Snapshot snapshot(sgraphs::monitor::SharedFleet& fleet, const Options& options, 
 int main(int argc, char** argv) {
   CLI::App app{"sgraphs-monitor: watch a Multi S-Graphs fleet live (read-only; writes nothing on DDS)"};
   Options o;
-  app.add_option("--config,-c", o.config_file, "YAML config file (its dds.* and security.* keys are used)")
+  app.add_option("--config,-c", o.config_file,
+                 "YAML config file (its dds.*, security.* and ros2.domain_id keys are used)")
       ->check(CLI::ExistingFile);
-  app.add_option("--set,-s", o.sets, "Override one dds.* or security.* key: --set dds.domain_id=7 (repeatable)");
+  app.add_option("--set,-s", o.sets,
+                 "Override one dds.*, security.* or ros2.domain_id key: --set dds.domain_id=7 (repeatable)");
   app.add_option("--frame", o.frame, "Reference agent of the merged map (default: the agent linked to most others)");
   app.add_option("--duration", o.duration_s, "Stop after this many seconds");
   app.add_option("--exit-when-gone", o.exit_when_gone_s,
@@ -110,8 +115,9 @@ int main(int argc, char** argv) {
   }
   for (const std::string& set : o.sets) {
     const std::string key = set.substr(0, set.find('='));
-    if (key.rfind("dds.", 0) != 0 && key.rfind("security.", 0) != 0) {
-      std::cerr << "sgraphs-monitor: bad config: --set " << key << ": only dds.* and security.* keys apply to the monitor\n";
+    if (key.rfind("dds.", 0) != 0 && key.rfind("security.", 0) != 0 && key != "ros2.domain_id") {
+      std::cerr << "sgraphs-monitor: bad config: --set " << key
+                << ": only dds.*, security.* and ros2.domain_id keys apply to the monitor\n";
       return kExitBadConfig;
     }
   }
@@ -133,9 +139,15 @@ int main(int argc, char** argv) {
   sgraphs::monitor::SharedFleet fleet(stale_after_s);
   std::unique_ptr<sgraphs::monitor::FleetReader> reader;
   std::unique_ptr<sgraphs::monitor::HttpServer> http;
+  std::unique_ptr<sgraphs::monitor::PathReader> paths;
+  // The scenes' trajectories: the paths of agents with ros2.enabled, on the ROS 2 domain.
+  const bool want_scenes = o.http_port >= 0 || o.foxglove_port >= 0;
+  sgraphs::dds::DdsConfig ros2_dds = config.dds;
+  if (config.ros2.domain_id >= 0) ros2_dds.domain_id = config.ros2.domain_id;
   try {
     reader = std::make_unique<sgraphs::monitor::FleetReader>(config.dds, config.security, config.limits,
                                                              "monitor", fleet);
+    if (want_scenes) paths = std::make_unique<sgraphs::monitor::PathReader>(ros2_dds, fleet);
     if (o.http_port >= 0) {
       http = std::make_unique<sgraphs::monitor::HttpServer>(o.bind, o.http_port);
       http->set("/", "text/html; charset=utf-8", sgraphs::monitor::webPage());
@@ -158,13 +170,13 @@ int main(int argc, char** argv) {
 #endif
   const bool tty = isatty(STDOUT_FILENO) == 1;
   std::cerr << "sgraphs-monitor: reading domain " << domain << " as participant " << reader->guidPrefix();
+  if (paths) std::cerr << "; paths on domain " << ros2_dds.domain_id << " as participant " << paths->guidPrefix();
   if (http) std::cerr << "; page on http://" << o.bind << ":" << http->port() << "/";
 #ifdef SGRAPHS_MONITOR_FOXGLOVE
   if (foxglove) std::cerr << "; foxglove on ws://" << o.bind << ":" << foxglove->port();
 #endif
   std::cerr << std::endl;
 
-  const bool want_scenes = http != nullptr || o.foxglove_port >= 0;
   double next_refresh_s = 0.0, next_log_s = 0.0, none_alive_since_s = -1.0;
   bool seen = false;
   int exit_code = 0;
@@ -175,6 +187,8 @@ int main(int argc, char** argv) {
     if (now_s < next_refresh_s) continue;
     next_refresh_s = now_s + 1.0;
     const Snapshot s = snapshot(fleet, o, domain, now_s, want_scenes);
+    if (paths)
+      for (const std::string& name : s.names) paths->follow(name);
     if (http) {
       http->set("/fleet.json", "application/json", s.fleet_json);
       http->set("/scene.json", "application/json", s.scene_json);
@@ -214,6 +228,7 @@ int main(int argc, char** argv) {
   if (!farewell.empty()) std::cout << "sgraphs-monitor: " << farewell << '\n';
   std::cout << std::flush;
   http.reset();
+  paths.reset();
   reader.reset();
   return exit_code;
 }

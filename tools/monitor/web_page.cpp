@@ -43,6 +43,7 @@ function windowOf(scene) {
   const xs = [], ys = [];
   for (const r of scene.rooms) for (const [x, y] of roomCorners(r)) { xs.push(x); ys.push(y); }
   for (const w of scene.walls) { xs.push(w.a[0], w.b[0]); ys.push(w.a[1], w.b[1]); }
+  for (const t of scene.trajectories) for (const p of t.points) { xs.push(p[0]); ys.push(p[1]); }
   if (xs.length === 0) return [-10, -10, 10, 10];
   return [Math.min(...xs) - 1, Math.min(...ys) - 1, Math.max(...xs) + 1, Math.max(...ys) + 1];
 }
@@ -76,8 +77,15 @@ function drawScene(scene) {
     svg.appendChild(element("line", {x1: px(w.a[0]), y1: py(w.a[1]), x2: px(w.b[0]), y2: py(w.b[1]),
                                      stroke: w.colour, "stroke-width": 2}));
   }
+  // Trajectories on top, in the full colour, as map.svg draws the robot's.
+  for (const t of scene.trajectories) {
+    const points = t.points.map(p => px(p[0]).toFixed(2) + "," + py(p[1]).toFixed(2)).join(" ");
+    svg.appendChild(element("polyline", {points: points, fill: "none", stroke: t.colour, "stroke-width": 3,
+                                         "stroke-linejoin": "round", "stroke-linecap": "round"}));
+  }
   document.getElementById("title").textContent = "sgraphs-monitor: merged map in " + scene.frame +
-    " (" + scene.rooms.length + " rooms, " + scene.walls.length + " walls)";
+    " (" + scene.rooms.length + " rooms, " + scene.walls.length + " walls, " + scene.trajectories.length +
+    " trajectories)";
 }
 
 function cell(row, text, tag) {
