@@ -1,19 +1,25 @@
 // sgraphs-monitor against real agents on loopback: the 2-robot construction_site run (rate 4,
-// shared clock) watched by the monitor with its web page and Foxglove server on. Checked against
-// the agents' own outputs: both agents reported, their room counts equal to map.json's own
-// rooms, the alignment a <-> b as the agents published it, the exit once they are gone; the
-// Foxglove scenes (through @foxglove/ws-protocol's client); the page's pixels inside
-// ground-truth rooms (world.yaml, moved into a's map frame by a's start pose) in the tint of
-// the agent that mapped them; and that the monitor never wrote: no user DataWriter in
-// discovery, no more samples received by an agent than its peer sent, no RTPS DATA from a user
-// writer of its participant in a tshark capture. DDS domain 122.
+// shared clock, ros2.enabled so that the agents publish their paths) watched by the monitor with
+// its web page and Foxglove server on. Checked against the agents' own outputs: both agents
+// reported, their room counts equal to map.json's own rooms, the alignment a <-> b as the agents
+// published it, the exit once they are gone; the Foxglove scenes and trajectories (through
+// @foxglove/ws-protocol's client), each trajectory ending where the agent's trajectory.tum does
+// and b's, merged into a's frame, where b truly ended (world.yaml); the page's pixels inside
+// ground-truth rooms (world.yaml, moved into a's map frame by a's start pose) in the tint of the
+// agent that mapped them and on the trajectories in the agent's colour; and that the monitor
+// never wrote: no user DataWriter in discovery, no more samples received by an agent than its
+// peer sent, no RTPS DATA from a user writer of either of its participants in a tshark capture.
+// DDS domain 122.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -101,6 +107,50 @@ struct TruthRoom {
   std::set<std::string> visited_by;
 };
 
+// The poses of a TUM trajectory file ("t x y z qx qy qz qw" per line).
+std::vector<Eigen::Isometry3d> tumPoses(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<Eigen::Isometry3d> poses;
+  double t, x, y, z, qx, qy, qz, qw;
+  while (in >> t >> x >> y >> z >> qx >> qy >> qz >> qw) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+    T.translation() = Eigen::Vector3d(x, y, z);
+    poses.push_back(T);
+  }
+  return poses;
+}
+
+// The positions of a foxglove.PosesInFrame message.
+std::vector<Eigen::Vector3d> positions(const Json& poses_in_frame) {
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& p : poses_in_frame.value("poses", Json::array()))
+    out.emplace_back(p["position"]["x"].get<double>(), p["position"]["y"].get<double>(), p["position"]["z"].get<double>());
+  return out;
+}
+
+// A foxglove.FrameTransform as T_parent_child.
+Eigen::Isometry3d frameTransform(const Json& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const Json &p = t["translation"], &q = t["rotation"];
+  T.linear() = Eigen::Quaterniond(q["w"].get<double>(), q["x"].get<double>(), q["y"].get<double>(), q["z"].get<double>())
+                   .normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(p["x"].get<double>(), p["y"].get<double>(), p["z"].get<double>());
+  return T;
+}
+
+// Distance in the plane from p to the polyline through `points`.
+double distanceToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector3d>& points) {
+  double best = 1e9;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d a = points[i].head<2>(), b = points[i + 1 < points.size() ? i + 1 : i].head<2>();
+    const double len2 = (b - a).squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * (b - a) - p).norm());
+  }
+  return best;
+}
+
 int ownRooms(const Json& map) {
   int n = 0;
   for (const auto& r : map["rooms"]) n += r["source_agent"] == map["agent"] ? 1 : 0;
@@ -124,6 +174,7 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
                        "-w", (dir / "rtps.pcap").string()},
                       dir / "tshark.log", dir / "tshark.log");
   ASSERT_TRUE(eventually(15s, [&] { return fileText(dir / "tshark.log").find("Capturing on") != std::string::npos; }));
+
   DiscoveryWatcher watcher(domain);
   ASSERT_TRUE(watcher.started());
 
@@ -134,12 +185,13 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   std::smatch match;
   std::string err;
   const std::regex started(
-      "participant ([0-9a-f]{24}); page on http://127\\.0\\.0\\.1:([0-9]+)/; foxglove on ws://127\\.0\\.0\\.1:([0-9]+)");
+      "participant ([0-9a-f]{24}); paths on domain [0-9]+ as participant ([0-9a-f]{24}); page on "
+      "http://127\\.0\\.0\\.1:([0-9]+)/; foxglove on ws://127\\.0\\.0\\.1:([0-9]+)");
   ASSERT_TRUE(eventually(15s, [&] {
     err = fileText(dir / "monitor.err");
     return std::regex_search(err, match, started);
   })) << err;
-  const std::string prefix = match[1], port = match[2], foxglove_port = match[3];
+  const std::string prefix = match[1], paths_prefix = match[2], port = match[3], foxglove_port = match[4];
 
   launch::FleetConfig config;
   config.agent_binary = bin + "/sgraphs-agent";
@@ -148,7 +200,7 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   config.replay.scenario = "construction_site";
   config.replay.seed = 1;
   config.replay.rate = 4.0;
-  config.sets = {"dds.shared_memory=false"};
+  config.sets = {"dds.shared_memory=false", "ros2.enabled=true"};
   // The views are taken while the agents, their input played, still serve their final maps.
   config.defaults.linger_s = 45.0;
   launch::Fleet fleet(config, {"a", "b"});
@@ -171,7 +223,8 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   ASSERT_TRUE(fs::exists(clients + "/node_modules/@foxglove/ws-protocol"))
       << "no " << clients << "/node_modules (scripts/setup runs npm ci there)";
   const std::string foxglove_out = run("cd '" + clients + "' && node foxglove_client.mjs ws://127.0.0.1:" + foxglove_port +
-                                       " --seconds 15 --expect-topics /a/map/scene,/b/map/scene,/tf 2>&1");
+                                       " --seconds 15 --expect-topics /a/map/scene,/b/map/scene,/tf,"
+                                       "/a/map/trajectory/a,/a/map/trajectory/b,/b/map/trajectory/b 2>&1");
   const Eigen::Isometry3d T_world_a = isometry(world["robots"][0]["T_world_odom"]);
   ASSERT_EQ(world["robots"][0]["name"].as<std::string>(), "a");
   std::vector<TruthRoom> rooms;
@@ -265,6 +318,30 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   EXPECT_EQ(foxglove["last"]["/tf"]["message"]["transforms"][0]["parent_frame_id"], "a/map");
   EXPECT_EQ(foxglove["last"]["/tf"]["message"]["transforms"][0]["child_frame_id"], "b/map");
 
+  // Trajectories: each agent's own ends where its trajectory.tum does (the path of its last
+  // map, as the agent wrote it); b's in a's frame is b's own moved by /tf's a -> b, and ends
+  // where b truly ended (world.yaml's start poses and b's last pose; the alignment's error and
+  // b's drift over its route are centimetres).
+  const std::vector<Eigen::Isometry3d> tum[] = {tumPoses(dir / "run" / "a" / "trajectory.tum"),
+                                                 tumPoses(dir / "run" / "b" / "trajectory.tum")};
+  const auto trajectory = [&](const std::string& topic) { return positions(foxglove["last"][topic]["message"]); };
+  const std::vector<Eigen::Vector3d> a_in_a = trajectory("/a/map/trajectory/a"), b_in_b = trajectory("/b/map/trajectory/b"),
+                                     b_in_a = trajectory("/a/map/trajectory/b");
+  ASSERT_FALSE(tum[0].empty() || tum[1].empty());
+  ASSERT_EQ(a_in_a.size(), tum[0].size());
+  ASSERT_EQ(b_in_b.size(), tum[1].size());
+  ASSERT_EQ(b_in_a.size(), tum[1].size());
+  EXPECT_LE((a_in_a.back() - tum[0].back().translation()).norm(), 0.01);
+  EXPECT_LE((b_in_b.back() - tum[1].back().translation()).norm(), 0.01);
+  const Eigen::Isometry3d T_a_b = frameTransform(foxglove["last"]["/tf"]["message"]["transforms"][0]);
+  for (std::size_t i = 0; i < b_in_a.size(); ++i)
+    ASSERT_LE((b_in_a[i] - T_a_b * b_in_b[i]).norm(), 1e-6) << "pose " << i;
+  ASSERT_EQ(world["robots"][1]["name"].as<std::string>(), "b");
+  const Eigen::Isometry3d T_world_b = isometry(world["robots"][1]["T_world_odom"]);
+  const Eigen::Vector3d b_truth_in_a = T_world_a.inverse() * T_world_b * tum[1].back().translation();
+  EXPECT_LE((b_in_a.back() - b_truth_in_a).head<2>().norm(), 0.15)
+      << "b's last pose in a's frame: " << b_in_a.back().transpose() << ", truly " << b_truth_in_a.transpose();
+
   // The page: rooms in the colour of the agent that mapped them (both mapped "central": the
   // later name, b, is drawn on top), and the background outside every room.
   const double s = std::min(kWidth / (hi.x() - lo.x()), kHeight / (hi.y() - lo.y()));
@@ -272,29 +349,53 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   const auto pixel = [&](const Eigen::Vector2d& p) {
     return Eigen::Vector2i(static_cast<int>(ox + s * (p.x() - lo.x())), static_cast<int>(oy + s * (hi.y() - p.y())));
   };
+  // A room's pixels are taken where no trajectory is drawn over it (3 px wide, on top); they
+  // must not all be skipped (each agent's tint is still asked for below).
+  const double clear_m = 4.0 / s;
   std::vector<Eigen::Vector2i> points;
   std::vector<std::string> expected;  // an agent's name, or "" for the background
+  std::vector<std::string> what;
   for (const auto& room : rooms) {
     const std::string owner = *room.visited_by.rbegin();
     for (const Eigen::Vector2d& f : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.4, 0.4), Eigen::Vector2d(-0.4, 0.4),
                                      Eigen::Vector2d(0.4, -0.4), Eigen::Vector2d(-0.4, -0.4)}) {
-      points.push_back(pixel(room.centre + room.half.cwiseProduct(f)));
+      const Eigen::Vector2d p = room.centre + room.half.cwiseProduct(f);
+      if (distanceToPolyline(p, a_in_a) < clear_m || distanceToPolyline(p, b_in_a) < clear_m) continue;
+      points.push_back(pixel(p));
       expected.push_back(owner);
+      what.push_back(room.name + " (" + owner + ")");
     }
   }
   points.push_back(pixel(lo + Eigen::Vector2d(0.5, 0.5)));  // a margin corner, outside every room
   expected.push_back("");
+  what.push_back("background");
+  const std::size_t room_points = points.size();
+  // Then each trajectory's poses, in its agent's full colour (b's drawn after a's, over it).
+  for (const auto& [agent, poses] : {std::pair{"a", &a_in_a}, std::pair{"b", &b_in_a}}) {
+    for (const auto& p : *poses) {
+      points.push_back(pixel(p.head<2>()));
+      expected.push_back(agent);
+    }
+  }
   const auto colours = pixels(png, points);
   ASSERT_EQ(colours.size(), points.size());
   std::set<std::string> agents_found;
+  std::map<std::string, int> seen = {{"a", 0}, {"b", 0}};  // trajectory pixels right
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const Rgb want = expected[i].empty() ? Rgb{255, 255, 255} : tint(hexColour(viz::agentColourHex(expected[i])));
-    const std::string what = expected[i].empty() ? "background" : rooms[i / 5].name + " (" + expected[i] + ")";
-    EXPECT_TRUE(same(colours[i], want)) << what << " at pixel " << points[i].transpose() << ": "
+    const Rgb colour = hexColour(viz::agentColourHex(expected[i].empty() ? "a" : expected[i]));
+    if (i >= room_points) {
+      seen[expected[i]] += same(colours[i], colour);
+      continue;
+    }
+    const Rgb want = expected[i].empty() ? Rgb{255, 255, 255} : tint(colour);
+    EXPECT_TRUE(same(colours[i], want)) << what[i] << " at pixel " << points[i].transpose() << ": "
                                         << text(colours[i]) << ", expected " << text(want);
     if (!expected[i].empty() && same(colours[i], want)) agents_found.insert(expected[i]);
   }
   EXPECT_EQ(agents_found, (std::set<std::string>{"a", "b"}));
+  // Where the routes cross, b's line covers a's; most of each is its own colour.
+  EXPECT_GE(seen["a"], 0.6 * a_in_a.size()) << "pixels of a's trajectory in a's colour";
+  EXPECT_GE(seen["b"], 0.9 * b_in_a.size()) << "pixels of b's trajectory in b's colour";
 
   // Read-only on the wire: its readers were announced, no writer; no user DATA in the capture.
   const std::set<std::string> topics{"sgraphs/status", "sgraphs/room_descriptors", "sgraphs/room_vertices",
@@ -302,6 +403,8 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
                                      "sgraphs/room_geometry", "sgraphs/alignments"};
   EXPECT_EQ(watcher.readersOf(prefix), topics);
   EXPECT_TRUE(watcher.writersOf(prefix).empty());
+  EXPECT_EQ(watcher.readersOf(paths_prefix), (std::set<std::string>{"rt/sgraphs/a/path", "rt/sgraphs/b/path"}));
+  EXPECT_TRUE(watcher.writersOf(paths_prefix).empty());
   const auto writes = [&](const std::string& participant) {
     const std::string counts = run("python3 " + std::string(SGRAPHS_SOURCE_DIR) + "/test/monitor/rtps_writes.py " +
                                    (dir / "rtps.pcap").string() + " " + participant + " 2>&1");
@@ -324,6 +427,9 @@ TEST(Monitor, WatchesATwoAgentRunWithoutWriting) {
   const auto of_monitor = writes(prefix);
   EXPECT_GT(of_monitor[1], 0) << "the capture shows no discovery DATA of the monitor: wrong prefix?";
   EXPECT_EQ(of_monitor[2], 0) << "the monitor wrote user samples";
+  const auto of_paths = writes(paths_prefix);
+  EXPECT_GT(of_paths[1], 0) << "the capture shows no discovery DATA of the monitor's path reader";
+  EXPECT_EQ(of_paths[2], 0) << "the monitor's path reader wrote user samples";
   // The same count finds the agents' samples: the check can see user DATA when there is some.
   const auto agents = watcher.writersOfTopic("sgraphs/status");
   ASSERT_EQ(agents.size(), 2u);

@@ -64,11 +64,14 @@ const channels = new Map();       // channel id -> channel
 const subscriptions = new Map();  // subscription id -> channel
 const decoder = new TextDecoder();
 
+let finished = false;
 function finish(code) {
+  if (finished) return;
+  finished = true;
   summary.missingTopics = args.expect.filter((topic) => !summary.messages[topic]);
   if (code === 0 && summary.missingTopics.length) code = 2;
-  console.log(JSON.stringify(summary));
-  process.exit(code);
+  // process.exit does not wait for a pipe to take a large summary: exit once it is written.
+  process.stdout.write(JSON.stringify(summary) + "\n", () => process.exit(code));
 }
 
 const client = new FoxgloveClient({
