@@ -2,18 +2,12 @@
 
 #include <spdlog/spdlog.h>
 
-#include <atomic>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <stdexcept>
 
 #include "agent/daemon/ros2_markers.hpp"
 #include "agent/daemon/ros2_view.hpp"
 #include "common/dds/participant.hpp"
-#include "common/dds/sample_type.hpp"
+#include "common/dds/ros2_reader.hpp"
 #include "common/viz/scene.hpp"
 #include "idl/ros2/ros2_messagesPubSubTypes.h"
 
@@ -38,31 +32,16 @@ fdds::DataReaderQos pathReaderQos() {
 
 }  // namespace
 
-class PathReader::TopicReader : public fdds::DataReaderListener {
+// One agent's path: each, checked, becomes its trajectory in the model; a bad one is counted.
+class PathReader::TopicReader {
  public:
   TopicReader(dds::Participant& participant, fdds::Subscriber* subscriber, const std::string& agent,
               const std::string& topic_name, SharedFleet& fleet)
-      : subscriber_(subscriber), agent_(agent), topic_name_(topic_name), fleet_(fleet) {
-    fdds::Topic* topic = participant.topic(
-        topic_name, fdds::TypeSupport(new dds::SampleType<nav_msgs::msg::dds_::Path_PubSubType>()));
-    reader_ = subscriber->create_datareader(topic, pathReaderQos(), this);
-    if (reader_ == nullptr) throw std::runtime_error("cannot create a DDS reader of " + topic_name);
-  }
-  ~TopicReader() override {
-    reader_->set_listener(nullptr);
-    subscriber_->delete_datareader(reader_);
-  }
-  TopicReader(const TopicReader&) = delete;
-  TopicReader& operator=(const TopicReader&) = delete;
-
-  void on_data_available(fdds::DataReader* reader) override {
-    PathType path;
-    fdds::SampleInfo info;
-    while (reader->take_next_sample(&path, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) take(path);
-      path = PathType();
-    }
-  }
+      : agent_(agent),
+        topic_name_(topic_name),
+        fleet_(fleet),
+        reader_(participant, subscriber, topic_name, pathReaderQos(), "monitor",
+                [this](PathType&& path) { take(path); }) {}
 
  private:
   void take(const PathType& path) {
@@ -78,16 +57,14 @@ class PathReader::TopicReader : public fdds::DataReaderListener {
       spdlog::warn("monitor: a path on {} dropped: {} ({} so far)", topic_name_, error, dropped_);
   }
 
-  fdds::Subscriber* subscriber_;
   std::string agent_, topic_name_;
   SharedFleet& fleet_;
   std::uint64_t dropped_ = 0;  // under fleet_.mutex
-  fdds::DataReader* reader_ = nullptr;
+  dds::Ros2Reader<PathType, nav_msgs::msg::dds_::Path_PubSubType> reader_;  // last: its thread calls take
 };
 
-// The views write in the default partition, which a subscriber of "*" (the participant's own)
-// is not relied on to match (DDS leaves wildcard against default to the vendor): the readers
-// have a subscriber of the default QoS, as the ROS 2 input's do.
+// The views write in the default partition: the readers have a subscriber of the default QoS
+// (common/dds/ros2_reader.hpp).
 PathReader::PathReader(const dds::DdsConfig& config, SharedFleet& fleet) : fleet_(fleet) {
   participant_ = std::make_unique<dds::Participant>(config, "sgraphs-monitor-paths");
   subscriber_ = participant_->get()->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);

@@ -1,8 +1,5 @@
 #include "agent/input/ros/ros2_live.hpp"
 
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
@@ -17,7 +14,7 @@
 #include <utility>
 
 #include "common/dds/participant.hpp"
-#include "common/dds/sample_type.hpp"
+#include "common/dds/ros2_reader.hpp"
 #include "idl/ros2/ros2_messagesPubSubTypes.h"
 
 namespace sgraphs::input::ros {
@@ -72,80 +69,23 @@ fdds::DataReaderQos ros2ReaderQos(int depth) {
   return qos;
 }
 
-const char* policyName(fdds::QosPolicyId_t id) {
-  switch (id) {
-    case fdds::RELIABILITY_QOS_POLICY_ID: return "reliability";
-    case fdds::DURABILITY_QOS_POLICY_ID: return "durability";
-    case fdds::DEADLINE_QOS_POLICY_ID: return "deadline";
-    case fdds::LIVELINESS_QOS_POLICY_ID: return "liveliness";
-    case fdds::OWNERSHIP_QOS_POLICY_ID: return "ownership";
-    case fdds::DATAREPRESENTATION_QOS_POLICY_ID: return "data representation";
-    default: return "another policy";
+using CloudReader = dds::Ros2Reader<sensor_msgs::msg::dds_::PointCloud2_, sensor_msgs::msg::dds_::PointCloud2_PubSubType>;
+using OdometryReader = dds::Ros2Reader<nav_msgs::msg::dds_::Odometry_, nav_msgs::msg::dds_::Odometry_PubSubType>;
+
+// A reader of one input topic: each sample, converted, goes to `push` (which only enqueues).
+template <class Sample, class PubSubType>
+std::unique_ptr<dds::Ros2Reader<Sample, PubSubType>> inputReader(dds::Participant& participant,
+                                                                  fdds::Subscriber* subscriber,
+                                                                  const std::string& topic_name, int depth,
+                                                                  std::function<void(RosMessage&&)> push) {
+  try {
+    return std::make_unique<dds::Ros2Reader<Sample, PubSubType>>(
+        participant, subscriber, topic_name, ros2ReaderQos(depth), "ROS 2 input",
+        [push = std::move(push)](Sample&& sample) { push(fromDds(std::move(sample))); });
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
   }
 }
-
-// A reader of one ROS 2 topic. The listener takes every sample and hands it, converted, to
-// `on_message` (which only enqueues).
-template <class Sample, class PubSubType>
-class TopicReader : public fdds::DataReaderListener {
- public:
-  TopicReader(dds::Participant& participant, fdds::Subscriber* subscriber, const std::string& topic_name,
-              int depth, std::function<void(RosMessage&&)> on_message)
-      : subscriber_(subscriber), topic_name_(topic_name), on_message_(std::move(on_message)) {
-    fdds::Topic* topic = nullptr;
-    try {
-      topic = participant.topic(topic_name, fdds::TypeSupport(new dds::SampleType<PubSubType>()));
-    } catch (const std::exception& e) {
-      throw InputError(std::string("ROS 2 topic ") + topic_name + ": " + e.what());
-    }
-    reader_ = subscriber->create_datareader(topic, ros2ReaderQos(depth), this);
-    if (reader_ == nullptr) throw InputError("ROS 2 topic " + topic_name + ": cannot create a DDS reader");
-  }
-  ~TopicReader() override {
-    reader_->set_listener(nullptr);
-    subscriber_->delete_datareader(reader_);
-  }
-  TopicReader(const TopicReader&) = delete;
-  TopicReader& operator=(const TopicReader&) = delete;
-
-  void on_data_available(fdds::DataReader* reader) override {
-    Sample sample;
-    fdds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) on_message_(fromDds(std::move(sample)));
-      sample = Sample();
-    }
-  }
-
-  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
-    publishers_ = static_cast<std::uint64_t>(std::max(status.current_count, 0));
-    if (status.current_count_change > 0) spdlog::info("ROS 2 input: a publisher of {} matched", topic_name_);
-    if (status.current_count_change < 0) spdlog::info("ROS 2 input: a publisher of {} left", topic_name_);
-  }
-
-  void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& status) override {
-    if (status.total_count_change > 0) lost_ += static_cast<std::uint64_t>(status.total_count_change);
-  }
-
-  void on_requested_incompatible_qos(fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& status) override {
-    spdlog::warn("ROS 2 input: a publisher of {} does not match: its {} QoS is incompatible with ours", topic_name_,
-                 policyName(status.last_policy_id));
-  }
-
-  std::uint64_t publishers() const { return publishers_.load(); }
-  std::uint64_t lost() const { return lost_.load(); }
-
- private:
-  fdds::Subscriber* subscriber_;
-  std::string topic_name_;
-  std::function<void(RosMessage&&)> on_message_;
-  std::atomic<std::uint64_t> publishers_{0};
-  std::atomic<std::uint64_t> lost_{0};
-  fdds::DataReader* reader_ = nullptr;
-};
-
-using CloudReader = TopicReader<sensor_msgs::msg::dds_::PointCloud2_, sensor_msgs::msg::dds_::PointCloud2_PubSubType>;
-using OdometryReader = TopicReader<nav_msgs::msg::dds_::Odometry_, nav_msgs::msg::dds_::Odometry_PubSubType>;
 
 bool validRosNameChar(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '/';
@@ -180,12 +120,12 @@ class Ros2LiveStream::Impl {
         subscriber_(participant_.get()->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)) {
     if (subscriber_ == nullptr) throw InputError("ROS 2 input: cannot create a DDS subscriber");
     cloud_topic_ = ros2DdsTopic(topics.cloud, "input.cloud_topic");
-    cloud_ = std::make_unique<CloudReader>(participant_, subscriber_, cloud_topic_, 5,
-                                           [this](RosMessage&& m) { push(std::move(m)); });
+    cloud_ = inputReader<sensor_msgs::msg::dds_::PointCloud2_, sensor_msgs::msg::dds_::PointCloud2_PubSubType>(
+        participant_, subscriber_, cloud_topic_, 5, [this](RosMessage&& m) { push(std::move(m)); });
     if (!topics.odometry.empty()) {
       odometry_topic_ = ros2DdsTopic(topics.odometry, "input.odom_topic");
-      odometry_ = std::make_unique<OdometryReader>(participant_, subscriber_, odometry_topic_, 10,
-                                                   [this](RosMessage&& m) { push(std::move(m)); });
+      odometry_ = inputReader<nav_msgs::msg::dds_::Odometry_, nav_msgs::msg::dds_::Odometry_PubSubType>(
+          participant_, subscriber_, odometry_topic_, 10, [this](RosMessage&& m) { push(std::move(m)); });
     }
   }
 
