@@ -106,7 +106,10 @@ int main(int argc, char** argv) {
   app.add_option("--foxglove", o.foxglove_port, "Serve the scenes to Foxglove on this port")
       ->check(CLI::Range(0, 65535));
   app.add_option("--fleet-json", o.fleet_json, "Write the peer table (as /fleet.json) to this file each refresh and at exit");
-  app.footer("Exit codes: 0 stopped, 1 no agent seen within --wait, 2 bad arguments or config, 3 failed start.");
+  app.footer(
+      "With --http or --foxglove, trajectories are the paths of agents with ros2.enabled "
+      "(rt/sgraphs/<agent>/path on ros2.domain_id).\n"
+      "Exit codes: 0 stopped, 1 no agent seen within --wait, 2 bad arguments or config, 3 failed start.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
