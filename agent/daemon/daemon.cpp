@@ -56,6 +56,11 @@ Daemon::Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source)
     dds::DdsConfig ros2_dds = config_.dds;
     if (config_.ros2.domain_id >= 0) ros2_dds.domain_id = config_.ros2.domain_id;
     ros2_view_ = std::make_unique<Ros2View>(ros2_dds, config_.agent.name);
+    if (config_.security.enabled) {
+      spdlog::warn("ros2.enabled: the ROS 2 views are plain DDS (RViz 2 reads them so), not secured: anyone on "
+                   "DDS domain {} can read this agent's map and path",
+                   ros2_dds.domain_id);
+    }
   }
   spdlog::info("agent '{}' on DDS domain {} (interfaces {}, shm {}, multicast {})",
                config_.agent.name, config_.dds.domain_id, fmt::join(config_.dds.interfaces, ","),
