@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "agent/input/ros/db3_reader.hpp"
 #include "agent/input/ros/input_error.hpp"
@@ -186,6 +189,19 @@ TEST_F(Dir, Db3MessagesByTimestampFromFileOrDirectory) {
     EXPECT_NEAR(got[1], 0.05, 1e-9);
     EXPECT_NEAR(got[2], 0.1, 1e-9);
   }
+}
+
+// A file the fuzzer made (fuzz/regressions/fuzz_ros2_db3; its first byte is the target's mode):
+// stamps from -7.6e18 to 1.7e18 ns, whose span does not fit an int64. The duration is taken in
+// double, so it is the true span, not a wrapped negative one.
+TEST_F(Dir, Db3StampsWhoseSpanOverflowsAnInt64) {
+  std::ifstream in(std::string(SGRAPHS_SOURCE_DIR) + "/fuzz/regressions/fuzz_ros2_db3/timestamp_span_overflow",
+                   std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  { std::ofstream(path("span.db3"), std::ios::binary) << bytes.substr(1); }
+  Db3Reader reader(path("span.db3"), kTopics);
+  EXPECT_NEAR(reader.duration_s(), (1700000000200000000.0 + 7559400833673739776.0) * 1e-9, 1.0);
 }
 
 TEST_F(Dir, BrokenDb3FilesAreInputErrors) {

@@ -47,8 +47,11 @@ Db3Reader::Db3Reader(const std::string& path, TopicNames topics) : path_(db3File
   sqlite3_stmt* span = nullptr;
   if (sqlite3_prepare_v2(db_.get(), "SELECT MIN(timestamp), MAX(timestamp) FROM messages", -1, &span, nullptr) != SQLITE_OK)
     fail(std::string("not a rosbag2 sqlite3 database (messages table: ") + sqlite3_errmsg(db_.get()) + ")");
-  if (sqlite3_step(span) == SQLITE_ROW && sqlite3_column_type(span, 0) != SQLITE_NULL)
-    duration_s_ = static_cast<double>(sqlite3_column_int64(span, 1) - sqlite3_column_int64(span, 0)) * 1e-9;
+  // In double: the span of two int64 stamps of a damaged file need not fit an int64.
+  if (sqlite3_step(span) == SQLITE_ROW && sqlite3_column_type(span, 0) != SQLITE_NULL) {
+    duration_s_ = (static_cast<double>(sqlite3_column_int64(span, 1)) -
+                   static_cast<double>(sqlite3_column_int64(span, 0))) * 1e-9;
+  }
   sqlite3_finalize(span);
 
   const char* sql = "SELECT topic_id, data FROM messages WHERE topic_id = ?1 OR topic_id = ?2 ORDER BY timestamp, id";
