@@ -10,15 +10,14 @@ directories and checks, per robot:
   - wall planes: the same planes per source agent, normals within 0.2 deg, and the plane within
     2 cm of the reference's where the reference wall is (the two planes' signed distances at the
     centre of the reference plane's segments, or of its extent for a horizontal plane, differ by
-    at most 2 cm);
+    at most 2 cm); a peer's walls, at the revision it last sent, within 5 cm / 0.5 deg;
   - alignments: every peer the reference aligned, within 2 cm and 0.2 deg
     (T_ref^-1 * T_run at the peer's map origin);
   - no duplicated vertex: rooms and planes unique per (source agent, id), no two rooms of the
     map with centres closer than 0.5 m, keyframe stamps strictly increasing.
 --peer-left PEER: PEER left the run for good before the end; the rooms and planes imported from
 it must each match one of the reference's (kept, frozen at its last alignment), at least one of
-its rooms must be there, and they may be fewer. Its walls are at the revision it last sent,
-the reference's at its final one: they are held to 5 cm / 0.5 deg. Exit 1 if any check fails; --json writes the figures.
+its rooms must be there, and they may be fewer. Exit 1 if any check fails; --json writes the figures.
 """
 import argparse
 import json
@@ -30,9 +29,11 @@ MAX_OFFSET_M = 0.02
 MAX_ANGLE_DEG = 0.2
 MIN_ROOM_SEPARATION_M = 0.5
 MAX_PAIR_M = 1.0  # a room or wall this far from any of the other run's has no counterpart
-# The walls of a peer that left are at the revision it last sent; the reference holds the later
-# revisions its own optimisation made of them, so they are compared this much more loosely.
-LEFT_PEER_WALL_FACTOR = 2.5
+# A peer's walls in a map are at the revision the peer last sent, and a peer sends a wall again
+# only once it turned by publish.angle_deg (1 deg) or moved by publish.distance_m (2 cm): which
+# revision was sent last differs from run to run (and a peer that left sends none after), so
+# imported walls are compared this much more loosely than the robot's own.
+PEER_WALL_FACTOR = 2.5
 
 
 def load(run, robot):
@@ -159,8 +160,8 @@ def compare_planes(robot, source, ref, run, subset, failures, figures):
 
     max_cost = 10.0 / MAX_ANGLE_DEG + MAX_PAIR_M / MAX_OFFSET_M + MAX_PAIR_M  # 10 deg, 1 m apart
     pairs = pair_up(robot, "plane", source, ref, run, subset, cost, max_cost, failures)
-    max_m, max_deg = (MAX_OFFSET_M, MAX_ANGLE_DEG) if not subset else \
-        (LEFT_PEER_WALL_FACTOR * MAX_OFFSET_M, LEFT_PEER_WALL_FACTOR * MAX_ANGLE_DEG)
+    max_m, max_deg = (MAX_OFFSET_M, MAX_ANGLE_DEG) if source == robot else \
+        (PEER_WALL_FACTOR * MAX_OFFSET_M, PEER_WALL_FACTOR * MAX_ANGLE_DEG)
     worst_m = worst_deg = 0.0
     for r, x in pairs:
         offset = plane_offset(r, x)
