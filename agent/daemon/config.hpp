@@ -109,6 +109,14 @@ struct AgentConfig {
   broker::BrokerConfig broker;
 };
 
+// The fleet's dds.* settings on the ROS 2 views' domain (ros2.domain_id; -1 = dds.domain_id):
+// where the agent writes its views and the monitor reads them.
+inline dds::DdsConfig ros2ViewDds(const AgentConfig& c) {
+  dds::DdsConfig d = c.dds;
+  if (c.ros2.domain_id >= 0) d.domain_id = c.ros2.domain_id;
+  return d;
+}
+
 struct ConfigResult {
   std::optional<AgentConfig> config;
   std::string error;  // names the offending key or file when config is empty

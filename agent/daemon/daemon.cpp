@@ -53,8 +53,7 @@ Daemon::Daemon(AgentConfig config, std::unique_ptr<input::SensorSource> source)
   }
   if (config_.ros2.enabled && !session_) spdlog::warn("ros2.enabled: input.type none has no map to show; ignored");
   if (config_.ros2.enabled && session_) {
-    dds::DdsConfig ros2_dds = config_.dds;
-    if (config_.ros2.domain_id >= 0) ros2_dds.domain_id = config_.ros2.domain_id;
+    const dds::DdsConfig ros2_dds = ros2ViewDds(config_);
     ros2_view_ = std::make_unique<Ros2View>(ros2_dds, config_.agent.name);
     if (config_.security.enabled) {
       spdlog::warn("ros2.enabled: the ROS 2 views are plain DDS (RViz 2 reads them so), not secured: anyone on "

@@ -145,8 +145,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<sgraphs::monitor::PathReader> paths;
   // The scenes' trajectories: the paths of agents with ros2.enabled, on the ROS 2 domain.
   const bool want_scenes = o.http_port >= 0 || o.foxglove_port >= 0;
-  sgraphs::dds::DdsConfig ros2_dds = config.dds;
-  if (config.ros2.domain_id >= 0) ros2_dds.domain_id = config.ros2.domain_id;
+  const sgraphs::dds::DdsConfig ros2_dds = sgraphs::agent::ros2ViewDds(config);
   try {
     reader = std::make_unique<sgraphs::monitor::FleetReader>(config.dds, config.security, config.limits,
                                                              "monitor", fleet);

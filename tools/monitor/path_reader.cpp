@@ -79,14 +79,8 @@ PathReader::~PathReader() {
 
 void PathReader::follow(const std::string& agent) {
   if (!followed_.insert(agent).second) return;
-  std::string topic;
   try {
-    topic = agent::ros2ViewTopic(agent, "path");
-  } catch (const std::exception& e) {
-    spdlog::warn("monitor: no trajectory of agent {}: {}", agent, e.what());
-    return;
-  }
-  try {
+    const std::string topic = agent::ros2ViewTopic(agent, "path");
     readers_.push_back(std::make_unique<TopicReader>(*participant_, subscriber_, agent, topic, fleet_));
   } catch (const std::exception& e) {
     spdlog::warn("monitor: no trajectory of agent {}: {}", agent, e.what());
