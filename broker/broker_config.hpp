@@ -106,6 +106,10 @@ struct BrokerConfig {
   // many four-wall rooms, nothing is accepted (two robots' first rooms in a corridor of
   // identical rooms match each other perfectly).
   int min_rooms_each = 2;
+  // Whole-map check: a peer room whose floor overlaps, by more than this depth, floor we mapped
+  // as another room or as a corridor contradicts the hypothesis that puts it there (m). Rooms'
+  // floors never overlap; the margin covers both maps' errors at the room.
+  double map_overlap_m = 0.5;
 
   std::size_t max_rejected_kept = 2000;  // rejected() keeps about this many recent records
 };

@@ -2,6 +2,7 @@
 // (decoded descriptors, prepared clouds, registration targets) rebuilt by the same functions
 // that built them, so a restored broker decides exactly as the saved one would have.
 #include "broker/graph_broker.hpp"
+#include "broker/room_content.hpp"
 #include "broker/room_geometry.hpp"
 #include "common/descriptor/scan_context_codec.hpp"
 
@@ -53,6 +54,7 @@ bool GraphBroker::restore(const BrokerState& s) {
     e.compact = encodeScanContext(e.descriptor);
     e.geometry = encodeRoomCloud(e.room.points_room, config_.geometry_resolution_m);
     e.prepared = prepareRoom(e.room.points_room, e.room.size_m, config_);
+    e.axis = longAxis(e.room.points_room);
   }
   std::map<std::string, Peer> peers;
   for (const auto& [name, saved] : s.peers) {

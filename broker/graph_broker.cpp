@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "broker/room_checks.hpp"
+#include "broker/room_content.hpp"
 #include "broker/room_geometry.hpp"
 #include "common/descriptor/scan_context_codec.hpp"
 #include "common/registration/voxel_grid.hpp"
@@ -45,6 +46,7 @@ bool GraphBroker::setOwnRoom(const OwnRoom& room) {
   entry.compact = encodeScanContext(entry.descriptor);
   entry.geometry = encodeRoomCloud(entry.room.points_room, config_.geometry_resolution_m);
   entry.prepared = prepareRoom(entry.room.points_room, entry.room.size_m, config_);
+  entry.axis = longAxis(entry.room.points_room);
   own_[room.room_id] = std::move(entry);
   own_index_dirty_ = true;
 

@@ -80,6 +80,7 @@ class GraphBroker {
     CompactScanContext compact;
     CompactRoomCloud geometry;
     PreparedRoom prepared;
+    Eigen::Vector2d axis = Eigen::Vector2d::UnitX();  // longAxis: a corridor's direction
   };
   struct PeerRoom {
     PeerRoomDescriptor descriptor;
@@ -122,12 +123,13 @@ class GraphBroker {
   void validatePair(const std::string& peer_name, Peer& peer, const RoomPair& pair,
                     Candidate& candidate, BrokerOutput& out);
   void forgetPeerRoom(Peer& peer, RoomId peer_room);
-  // Peer rooms landing on ours under T_self_peer: the same room, or one judged another
-  // (map_check.cpp).
+  // Peer rooms landing on ours under T_self_peer: the same room, one judged another, or floor
+  // we mapped as something else (map_check.cpp).
   struct MapCheck {
     int agreements = 0;
     int conflicts = 0;
-    int size_conflicts = 0;  // of those: a peer room of another size where we mapped a room
+    int size_conflicts = 0;     // of those: a peer room of another size where we mapped a room
+    int overlap_conflicts = 0;  // ... a peer room over part of one of ours, or over our corridor
   };
   MapCheck checkOnMap(const Peer& peer, const Isometry3& T_self_peer) const;
   // What the map says of an accepted selection: refused (too_few_rooms, map_conflict) when
@@ -135,9 +137,9 @@ class GraphBroker {
   MapCheck checkOnMap(const Peer& peer, Selection& selection) const;
   // A published alignment that the map now contradicts is taken back: a withdrawn revision goes
   // out, and the peer is judged afresh (its selection refused while the conflict stands). Only
-  // a room of another size withdraws: a pair of one size that validation refused may be the
-  // same room seen in part (containment, content), which bars a new acceptance but is not
-  // evidence enough to undo one.
+  // geometry withdraws (a room of another size, floors that overlap): a pair of one size that
+  // validation refused may be the same room seen in part (containment, content), which bars a
+  // new acceptance but is not evidence enough to undo one.
   void withdrawIfContradicted(Peer& peer, double now_s, BrokerOutput& out);
   void reject(BrokerOutput& out, RejectedCandidate candidate);
   bool dropSample(const std::string& reason);

@@ -69,7 +69,44 @@ double peakiness(const PointCloud& points, double yaw) {
   return score;
 }
 
+// The yaw of [from, to] in steps of step whose histograms are the sharpest.
+double sharpestYaw(const PointCloud& points, double from, double to, double step) {
+  double best_yaw = from, best_score = -1.0;
+  for (double yaw = from; yaw < to; yaw += step) {
+    const double score = peakiness(points, yaw);
+    if (score > best_score) {
+      best_score = score;
+      best_yaw = yaw;
+    }
+  }
+  return best_yaw;
+}
+
 }  // namespace
+
+double wallHeading(const PointCloud& points_room) {
+  constexpr double kDeg = M_PI / 180.0;
+  return sharpestYaw(points_room, 0.0, 90.0 * kDeg, 1.0 * kDeg);
+}
+
+Eigen::Vector2d longAxis(const PointCloud& points_room) {
+  constexpr double kDeg = M_PI / 180.0;
+  if (points_room.size() < 10) return Eigen::Vector2d::UnitX();
+  const double coarse = wallHeading(points_room);
+  const double yaw = sharpestYaw(points_room, coarse - 1.0 * kDeg, coarse + 1.0 * kDeg, 0.1 * kDeg);
+  const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), v(-u.y(), u.x());
+  std::vector<double> along_u, along_v;
+  for (const auto& p : points_room) {
+    along_u.push_back(u.dot(p.head<2>()));
+    along_v.push_back(v.dot(p.head<2>()));
+  }
+  const auto spread = [](std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const auto at = [&](double q) { return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))]; };
+    return at(0.98) - at(0.02);
+  };
+  return spread(along_u) >= spread(along_v) ? u : v;
+}
 
 PointCloud roomContent(const PointCloud& points_room, const Eigen::Vector2d& size_m,
                        const RoomContentConfig& config) {
@@ -77,15 +114,7 @@ PointCloud roomContent(const PointCloud& points_room, const Eigen::Vector2d& siz
   if (points_room.size() < 10 || !size_m.allFinite() || (size_m.array() <= 0.0).any()) {
     return content;
   }
-  double best_yaw = 0.0, best_score = -1.0;
-  for (int deg = 0; deg < 90; ++deg) {
-    const double yaw = static_cast<double>(deg) * M_PI / 180.0;
-    const double score = peakiness(points_room, yaw);
-    if (score > best_score) {
-      best_score = score;
-      best_yaw = yaw;
-    }
-  }
+  const double best_yaw = wallHeading(points_room);
   const double c = std::cos(best_yaw), s = std::sin(best_yaw);
   std::vector<double> xs, ys, zs;
   for (const auto& p : points_room) {

@@ -22,10 +22,17 @@ struct RoomContentConfig {
   double min_overlap = 0.8;
 };
 
+// The heading in [0, 90) deg (1 deg steps) that turns a room keyframe's walls onto the axes:
+// the walls' directions maximise the peaks of the points' histograms along x and y.
+double wallHeading(const PointCloud& points_room);
+
+// The direction, in the keyframe's x-y plane, of the walls along which its points extend
+// farthest (heading refined to 0.1 deg): a corridor's axis. Unit x for fewer than 10 points.
+Eigen::Vector2d longAxis(const PointCloud& points_room);
+
 // The room's content in its own frame (points_room: room frame, origin at the room's centre
 // on the floor; size_m: its wall-pair widths, either order). The outline's heading is found
-// from the points (the walls' directions maximise the peaks of the points' histograms along
-// the axes), so rooms at any heading in their map are handled. Empty without a size.
+// from the points (wallHeading), so rooms at any heading in their map are handled. Empty without a size.
 PointCloud roomContent(const PointCloud& points_room, const Eigen::Vector2d& size_m,
                        const RoomContentConfig& config);
 

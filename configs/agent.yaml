@@ -240,6 +240,7 @@ broker:                           # the Graph Broker (paper §III-C, broker/brok
     runner_up_ratio: 0.5          # accept only if a competing hypothesis has support < ratio x the best's
     min_support_repetitive: 2     # a set with a twin room needs this support and no rival
   min_rooms_each: 2               # nothing is accepted before both agents have this many four-wall rooms
+  map_overlap_m: 0.5              # a peer room overlapping another of our rooms or a corridor this deep refutes (m)
   max_rejected_kept: 2000         # about this many recent rejected candidates are kept for stats
 
 output:

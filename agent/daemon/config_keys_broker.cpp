@@ -121,6 +121,8 @@ std::vector<ConfigKey> brokerKeys(broker::BrokerConfig& b) {
                  atLeast(1), "a set with a twin room needs this support and no rival"},
                 {"broker.min_rooms_each", &b.min_rooms_each, atLeast(1),
                  "nothing is accepted before both agents have this many four-wall rooms"},
+                {"broker.map_overlap_m", &b.map_overlap_m, above(0),
+                 "a peer room overlapping another of our rooms or a corridor this deep refutes (m)"},
                 {"broker.max_rejected_kept", &b.max_rejected_kept, atLeast(1),
                  "about this many recent rejected candidates are kept for stats"},
             });

@@ -155,7 +155,7 @@ void Session::publishDescriptors() {
     own.T_map_room = room.T_map_room();
     own.points_room = buildRoomKeyframe(scans, own.T_map_room, {config_.publish.room_keyframe_voxel_m, std::nullopt});
     own.kind = room.kind == slam::RoomKind::kFourWall ? broker::RoomKind::kFourWall : broker::RoomKind::kTwoWall;
-    own.size_m = Eigen::Vector2d(room.length_m, room.width_m);
+    own.size_m = Eigen::Vector2d(room.width_m, room.length_m);  // along the map x, y (two-wall: across, along)
     if (!broker_.setOwnRoom(own)) continue;
     publisher_.descriptorBuilt(room, own.revision);
     if (const auto descriptor = broker_.ownDescriptor(room.id)) {

@@ -1,6 +1,6 @@
 sgraphs_add_test(broker_tests
   SOURCES graph_broker_test.cpp hypothesis_selection_test.cpp room_geometry_test.cpp
-          look_alikes_test.cpp
+          look_alikes_test.cpp map_check_test.cpp
   LIBS sgraphs_broker
   LABELS unit)
 target_include_directories(broker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}

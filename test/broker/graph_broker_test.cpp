@@ -8,42 +8,16 @@
 #include <set>
 
 #include "broker_scene.hpp"
+#include "two_agents.hpp"
 
 namespace sgraphs {
 namespace {
 
-using broker::BrokerConfig;
 using broker::GraphBroker;
 using broker::RoomId;
-
-BrokerConfig configFor(const std::string& self, int min_rooms_each = 2) {
-  BrokerConfig config;
-  config.self_agent = self;
-  config.min_rooms_each = min_rooms_each;
-  return config;
-}
-
-void shareDescriptors(GraphBroker& from, GraphBroker& to, const std::vector<RoomId>& ids) {
-  for (const RoomId id : ids) {
-    const auto d = from.ownDescriptor(id);
-    ASSERT_TRUE(d.has_value());
-    EXPECT_TRUE(to.onPeerDescriptor(*d));
-  }
-}
-
-struct TwoAgents {
-  Isometry3 T_world_a = makePose(1.0, -2.0, 0.0, 0.4);
-  Isometry3 T_world_b = makePose(-3.0, 5.0, 0.0, -2.0);
-  explicit TwoAgents(int min_rooms_each = 2)
-      : a(configFor("a", min_rooms_each)), b(configFor("b", min_rooms_each)) {}
-  GraphBroker a;
-  GraphBroker b;
-  Isometry3 T_a_b() const { return T_world_a.inverse() * T_world_b; }
-};
-
-test::PlacedRoom place(const test::RoomSpec& spec, double x, double y, double yaw) {
-  return {spec, makePose(x, y, 0.0, yaw)};
-}
+using test::place;
+using test::shareDescriptors;
+using test::TwoAgents;
 
 TEST(GraphBroker, OneSharedRoomAlignsTwoAgents) {
   TwoAgents s;
@@ -81,41 +55,6 @@ TEST(GraphBroker, OneSharedRoomAlignsTwoAgents) {
   ASSERT_TRUE(b_a.has_value());
   EXPECT_LT(test::translationError(b_a->T_self_peer, s.T_a_b().inverse()), 0.05);
   EXPECT_LT(test::rotationErrorDeg(b_a->T_self_peer, s.T_a_b().inverse()), 1.0);
-}
-
-// An accepted alignment that later meets a contradiction is taken back: b maps a room that,
-// under the accepted transform, lands on a room of a's of another size.
-TEST(GraphBroker, AnAlignmentThatMeetsAConflictIsWithdrawn) {
-  TwoAgents s;
-  std::mt19937 rng(7);
-  const auto shared = place(test::officeRoom(6.0, 4.0), 0.0, 0.0, 0.0);
-  const auto only_a = place(test::officeRoom(4.0, 3.0), 8.0, 0.0, 0.0);
-  const auto only_b = place(test::officeRoom(10.0, 2.5), 0.0, 8.0, 0.0);
-  s.a.setOwnRoom(test::ownRoomFor(shared, s.T_world_a, 1, test::centreError(rng, 0.05)));
-  s.b.setOwnRoom(test::ownRoomFor(shared, s.T_world_b, 11, test::centreError(rng, 0.05)));
-  s.a.setOwnRoom(test::ownRoomFor(only_a, s.T_world_a, 2, test::centreError(rng, 0.05)));
-  s.b.setOwnRoom(test::ownRoomFor(only_b, s.T_world_b, 12, test::centreError(rng, 0.05)));
-  shareDescriptors(s.a, s.b, {1, 2});
-  shareDescriptors(s.b, s.a, {11, 12});
-  test::exchange(s.a, s.b, 1.0);
-  const auto accepted = s.a.alignment("b");
-  ASSERT_TRUE(accepted.has_value()) << test::describeRejections(s.a);
-
-  const auto contradiction = place(test::officeRoom(7.0, 5.0), 8.0, 0.2, 0.0);
-  s.b.setOwnRoom(test::ownRoomFor(contradiction, s.T_world_b, 13, test::centreError(rng, 0.05)));
-  shareDescriptors(s.b, s.a, {13});
-  const broker::BrokerOutput out = s.a.step(2.0);
-  const auto withdrawal = std::find_if(out.alignments.begin(), out.alignments.end(),
-                                       [](const broker::Alignment& x) { return x.peer == "b"; });
-  ASSERT_NE(withdrawal, out.alignments.end());
-  EXPECT_TRUE(withdrawal->withdrawn);
-  EXPECT_EQ(withdrawal->revision, accepted->revision + 1);
-  EXPECT_FALSE(s.a.alignment("b").has_value());
-  EXPECT_EQ(s.a.stats().alignments_withdrawn, 1u);
-  // Nothing is accepted again while the conflict stands.
-  test::exchange(s.a, s.b, 3.0);
-  EXPECT_FALSE(s.a.alignment("b").has_value());
-  EXPECT_EQ(s.a.stats().alignments_withdrawn, 1u);
 }
 
 TEST(GraphBroker, SecondSharedRoomRefinesTheAlignment) {
