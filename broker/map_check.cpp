@@ -23,8 +23,8 @@ namespace {
 double innerRadius(const Eigen::Vector2d& size_m) { return 0.5 * size_m.minCoeff(); }
 
 // Distance from p to the segment of half-length `half` along `axis` through `centre` (x, y).
-double distanceToAxis(const Eigen::Vector2d& p, const Eigen::Vector2d& centre, const Eigen::Vector2d& axis,
-                      double half) {
+double distanceToAxis(const Eigen::Vector2d& p, const Eigen::Vector2d& centre,
+                      const Eigen::Vector2d& axis, double half) {
   const double along = std::clamp((p - centre).dot(axis), -half, half);
   return (p - (centre + along * axis)).norm();
 }
@@ -39,19 +39,23 @@ GraphBroker::MapCheck GraphBroker::checkOnMap(const Peer& peer, const Isometry3&
     if (room.descriptor.kind != RoomKind::kFourWall) continue;
     const Vector3 centre = T_self_peer * room.descriptor.T_map_room.translation();
     const double peer_radius = innerRadius(room.descriptor.size_m);
+    const auto overlapsBy = [&](double depth) {
+      if (depth <= config_.map_overlap_m) return;
+      ++check.conflicts;
+      ++check.overlap_conflicts;
+    };
     for (const auto& [own_id, own] : own_) {
       const Eigen::Vector2d own_centre = own.room.T_map_room.translation().head<2>();
       if (own.room.kind == RoomKind::kTwoWall) {
         const double half_length = 0.5 * own.room.size_m.maxCoeff();
-        const double depth = peer_radius + innerRadius(own.room.size_m) -
-                             distanceToAxis(centre.head<2>(), own_centre, own.axis, half_length);
-        if (depth > config_.map_overlap_m) ++check.conflicts, ++check.overlap_conflicts;
+        overlapsBy(peer_radius + innerRadius(own.room.size_m) -
+                   distanceToAxis(centre.head<2>(), own_centre, own.axis, half_length));
         continue;
       }
       const double offset = (centre.head<2>() - own_centre).norm();
       const double own_radius = innerRadius(own.room.size_m);
       if (offset > own_radius) {  // not centred in our room: its floor must stay off ours
-        if (peer_radius + own_radius - offset > config_.map_overlap_m) ++check.conflicts, ++check.overlap_conflicts;
+        overlapsBy(peer_radius + own_radius - offset);
         continue;
       }
       const RoomPair pair{own_id, peer_id};

@@ -69,10 +69,11 @@ double peakiness(const PointCloud& points, double yaw) {
   return score;
 }
 
-// The yaw of [from, to] in steps of step whose histograms are the sharpest.
-double sharpestYaw(const PointCloud& points, double from, double to, double step) {
+// The yaw of from + k step, k = 0 .. steps - 1, whose histograms are the sharpest.
+double sharpestYaw(const PointCloud& points, double from, double step, int steps) {
   double best_yaw = from, best_score = -1.0;
-  for (double yaw = from; yaw < to; yaw += step) {
+  for (int k = 0; k < steps; ++k) {
+    const double yaw = from + static_cast<double>(k) * step;
     const double score = peakiness(points, yaw);
     if (score > best_score) {
       best_score = score;
@@ -86,14 +87,14 @@ double sharpestYaw(const PointCloud& points, double from, double to, double step
 
 double wallHeading(const PointCloud& points_room) {
   constexpr double kDeg = M_PI / 180.0;
-  return sharpestYaw(points_room, 0.0, 90.0 * kDeg, 1.0 * kDeg);
+  return sharpestYaw(points_room, 0.0, 1.0 * kDeg, 90);
 }
 
 Eigen::Vector2d longAxis(const PointCloud& points_room) {
   constexpr double kDeg = M_PI / 180.0;
   if (points_room.size() < 10) return Eigen::Vector2d::UnitX();
   const double coarse = wallHeading(points_room);
-  const double yaw = sharpestYaw(points_room, coarse - 1.0 * kDeg, coarse + 1.0 * kDeg, 0.1 * kDeg);
+  const double yaw = sharpestYaw(points_room, coarse - 1.0 * kDeg, 0.1 * kDeg, 21);
   const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), v(-u.y(), u.x());
   std::vector<double> along_u, along_v;
   for (const auto& p : points_room) {
