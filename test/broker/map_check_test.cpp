@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include "broker/graph_broker.hpp"
 #include "broker/room_content.hpp"
@@ -55,9 +56,21 @@ struct AcceptedPair {
   }
 };
 
+// A room b maps after the alignment, and where it lands on a's map under it.
+struct Contradiction {
+  const char* name;
+  double size_x_m, size_y_m, x_m, y_m;
+};
+
+class MapCheckWithdrawal : public ::testing::TestWithParam<Contradiction> {};
+
 // The withdrawal goes out as the next revision, and nothing is accepted again while the
 // conflict stands.
-void expectWithdrawn(AcceptedPair& p, const std::optional<broker::Alignment>& published) {
+TEST_P(MapCheckWithdrawal, ThePeersNewRoomWithdrawsTheAlignment) {
+  const Contradiction c = GetParam();
+  AcceptedPair p;
+  ASSERT_TRUE(p.accepted.has_value()) << test::describeRejections(p.s.a);
+  const auto published = p.afterPeerMaps(place(test::officeRoom(c.size_x_m, c.size_y_m), c.x_m, c.y_m, 0.0));
   ASSERT_TRUE(published.has_value());
   EXPECT_TRUE(published->withdrawn);
   EXPECT_EQ(published->revision, p.accepted->revision + 1);
@@ -68,24 +81,13 @@ void expectWithdrawn(AcceptedPair& p, const std::optional<broker::Alignment>& pu
   EXPECT_EQ(p.s.a.stats().alignments_withdrawn, 1u);
 }
 
-TEST(MapCheck, APeerRoomOfAnotherSizeOnOneOfOursWithdrawsTheAlignment) {
-  AcceptedPair p;
-  ASSERT_TRUE(p.accepted.has_value()) << test::describeRejections(p.s.a);
-  expectWithdrawn(p, p.afterPeerMaps(place(test::officeRoom(7.0, 5.0), 8.0, 0.2, 0.0)));
-}
-
-// Same size as a's room 2, but 2.2 m off its centre: its west wall runs through a's room.
-TEST(MapCheck, APeerRoomAcrossPartOfOneOfOursWithdrawsTheAlignment) {
-  AcceptedPair p;
-  ASSERT_TRUE(p.accepted.has_value()) << test::describeRejections(p.s.a);
-  expectWithdrawn(p, p.afterPeerMaps(place(test::officeRoom(4.0, 3.0), 10.2, 0.0, 0.0)));
-}
-
-TEST(MapCheck, APeerRoomOnOurCorridorWithdrawsTheAlignment) {
-  AcceptedPair p;
-  ASSERT_TRUE(p.accepted.has_value()) << test::describeRejections(p.s.a);
-  expectWithdrawn(p, p.afterPeerMaps(place(test::officeRoom(4.0, 3.0), 5.0, 3.7, 0.0)));
-}
+// Of another size on a's room 2; the same size as room 2 but 2.2 m off its centre (its west
+// wall runs through a's room); on a's corridor.
+INSTANTIATE_TEST_SUITE_P(Contradictions, MapCheckWithdrawal,
+                         ::testing::Values(Contradiction{"OtherSizeOnOurRoom", 7.0, 5.0, 8.0, 0.2},
+                                           Contradiction{"AcrossPartOfOurRoom", 4.0, 3.0, 10.2, 0.0},
+                                           Contradiction{"OnOurCorridor", 4.0, 3.0, 5.0, 3.7}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 // Beside the corridor (its south wall 0.2 m from the corridor's north one) and beside a's room
 // 2: the map agrees, the alignment stays.
