@@ -5,6 +5,7 @@
 #include <map>
 #include <vector>
 
+#include "broker/room_checks.hpp"
 #include "common/registration/voxel_grid.hpp"
 
 namespace sgraphs::broker {
@@ -96,17 +97,11 @@ Eigen::Vector2d longAxis(const PointCloud& points_room) {
   const double coarse = wallHeading(points_room);
   const double yaw = sharpestYaw(points_room, coarse - 1.0 * kDeg, 0.1 * kDeg, 21);
   const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), v(-u.y(), u.x());
-  std::vector<double> along_u, along_v;
-  for (const auto& p : points_room) {
-    along_u.push_back(u.dot(p.head<2>()));
-    along_v.push_back(v.dot(p.head<2>()));
-  }
-  const auto spread = [](std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const auto at = [&](double q) { return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))]; };
-    return at(0.98) - at(0.02);
-  };
-  return spread(along_u) >= spread(along_v) ? u : v;
+  PointCloud turned;  // the points with u along x and v along y
+  turned.reserve(points_room.size());
+  for (const auto& p : points_room) turned.emplace_back(u.dot(p.head<2>()), v.dot(p.head<2>()), p.z());
+  const Eigen::Vector2d extent = extentOf(turned);
+  return extent.x() >= extent.y() ? u : v;
 }
 
 PointCloud roomContent(const PointCloud& points_room, const Eigen::Vector2d& size_m,
