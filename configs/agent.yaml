@@ -168,7 +168,7 @@ slam:                             # the local S-Graph (agent/slam/slam_config.hp
     gravity_sigma_deg: 0.1        # each keyframe's roll and pitch against its odometry's (gravity); <= 0: per edge only
     odom_min_sigma_translation_m: 0.005 # floor of an edge's position sigma (m)
     odom_min_sigma_rotation_deg: 0.05 # floor of an edge's rotation sigma
-    plane_sigma_angle_deg: 0.5    # pose-plane factor: normal angles ...
+    plane_sigma_angle_deg: 0.1    # pose-plane factor: normal angles ...
     plane_sigma_distance_m: 0.02  # ... and offset (m)
     plane_huber: 1.0              # Huber scale on the whitened pose-plane residual
     room_sigma_m: 0.1             # room factors: mid-plane residual (m)

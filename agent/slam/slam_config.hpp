@@ -74,8 +74,12 @@ struct BackendConfig {
   double gravity_sigma_deg = 0.1;
   double odom_min_sigma_translation_m = 0.005;  // floor for edges with little motion
   double odom_min_sigma_rotation_deg = 0.05;
-  // Pose-plane measurement noise (minimal plane error: 2 normal angles, offset).
-  double plane_sigma_angle_deg = 0.5;
+  // Pose-plane measurement noise (minimal plane error: 2 normal angles, offset). One
+  // keyframe's fit of a wall (hundreds of points over metres) holds its normal to a few
+  // hundredths of a degree; 0.1 deg leaves room for walls that are not quite flat. These
+  // factors hold the map's heading against its walls: a map turned by 0.05 deg as a whole is
+  // 4 cm off 45 m from its origin, which is where a peer's alignment is judged.
+  double plane_sigma_angle_deg = 0.1;
   double plane_sigma_distance_m = 0.02;
   double plane_huber = 1.0;             // Huber scale on the whitened residual
   // Room factors: mid-plane residuals (m); floor-room: room origin on the floor plane.

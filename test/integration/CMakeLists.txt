@@ -17,7 +17,7 @@ if(TARGET sgraphs-agent)
 endif()
 
 # Whole scenarios through scripts/demo (no setup, replay 8x): the multi-robot figures from
-# report.json. Each run takes well under a minute of wall time on 2 cores.
+# report.json. Each run takes well under a minute of wall time on 2 cores, but large_floor's.
 if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim AND TARGET sgraphs-launch)
   add_executable(demo_integration_tests demo_test.cpp)
   target_link_libraries(demo_integration_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -30,7 +30,8 @@ if(TARGET sgraphs-agent AND TARGET sgraphs-eval AND TARGET sgraphs-sim AND TARGE
            COMMAND demo_integration_tests --gtest_filter=Demo.TwoRobots*)
   add_test(NAME Demo.FourAgentsOnOffice4 COMMAND demo_integration_tests --gtest_filter=Demo.FourAgents*)
   add_test(NAME Demo.EightAgentsOnLargeFloor COMMAND demo_integration_tests --gtest_filter=Demo.EightAgents*)
-  set_tests_properties(Demo.EightAgentsOnLargeFloor PROPERTIES LABELS "integration;slow" TIMEOUT 1800)
+  # large_floor runs in real time (eight agents on two cores keep up with it): about 6 minutes.
+  set_tests_properties(Demo.EightAgentsOnLargeFloor PROPERTIES LABELS integration TIMEOUT 1200)
   set_tests_properties(Demo.TwoRobotsAlignAndCompleteTheMapFasterThanOne PROPERTIES
                        LABELS integration TIMEOUT 600)
   set_tests_properties(Demo.FourAgentsOnOffice4 PROPERTIES LABELS integration TIMEOUT 600)

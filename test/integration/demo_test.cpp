@@ -99,23 +99,26 @@ TEST(Demo, FourAgentsOnOffice4) {
 
 // large_floor: 64 rooms of one size, each furnished differently, eight robots; neighbouring
 // robots share one or two rooms, the west robots' rows through the spine at the end of one
-// route. Real time on two cores (eight agents): about 8 minutes, label slow.
+// route. Every agent links to all seven others and ends with every space of the floor. The
+// map origins are up to 45 m apart, and a link's error at the peer's origin holds both maps'
+// drift along their corridors at the shared rooms (a few cm each, docs/BENCHMARKS.md), so a
+// chain of up to five links adds up to about 20 cm; a wrong match is a room (6 m) off. Real
+// time on two cores: about 6 minutes.
 TEST(Demo, EightAgentsOnLargeFloor) {
   const std::string out = std::filesystem::temp_directory_path() / "sgraphs-demo-test-large-floor";
   const Json report = runScenario("large_floor", 84, out, 1.0);
   ASSERT_TRUE(report.contains("agents"));
-  int complete = 0;
+  const size_t peers = report["agents"].size() - 1;
+  EXPECT_EQ(report["agents"].size(), 8u);
   for (const auto& [name, agent] : report["agents"].items()) {
-    // Never a wrong alignment: a wrong match is a room or more off (6 m here).
+    EXPECT_EQ(agent["alignment_error_m"].size(), peers) << name << " is not linked to every other agent";
     for (const auto& [peer, error_m] : agent["alignment_error_m"].items()) {
-      EXPECT_LE(error_m.get<double>(), 0.5) << name << " -> " << peer;
-      EXPECT_LE(agent["alignment_error_deg"][peer].get<double>(), 2.0) << name << " -> " << peer;
+      const bool direct = agent["alignment_via"][peer].size() == 2;
+      EXPECT_LE(error_m.get<double>(), direct ? 0.15 : 0.30) << name << " -> " << peer;
+      EXPECT_LE(agent["alignment_error_deg"][peer].get<double>(), 0.3) << name << " -> " << peer;
     }
-    // Every robot shares rooms with another, and links with it.
-    EXPECT_GE(agent["alignment_error_m"].size(), 1u) << name;
-    complete += agent["rooms_in_map"] == agent["rooms_gt"] ? 1 : 0;
+    EXPECT_EQ(agent["rooms_in_map"], agent["rooms_gt"]) << name << ": every room, own or imported";
   }
-  EXPECT_GE(complete, 1) << "no agent holds the whole floor";
 }
 
 }  // namespace
