@@ -101,9 +101,10 @@ TEST(Demo, FourAgentsOnOffice4) {
 // robots share one or two rooms, the west robots' rows through the spine at the end of one
 // route. Every agent links to all seven others and ends with every space of the floor. The
 // map origins are up to 45 m apart, and a link's error at the peer's origin holds both maps'
-// drift along their corridors at the shared rooms (a few cm each, docs/BENCHMARKS.md): direct
-// links are up to 20 cm and 0.3 deg off, a chain of up to five links adds them up to 25 cm; a
-// wrong match is a room (6 m) off. Real time on two cores: about 6 minutes.
+// drift along their corridors at the shared rooms (a few cm each, docs/BENCHMARKS.md). Seed 1
+// in real time: direct links within 12 cm, chains of up to five links within 20 cm and 0.2 deg;
+// the bounds leave room for the run-to-run spread. A wrong match is a room (6 m) off. Real time
+// on two cores: about 6 minutes.
 TEST(Demo, EightAgentsOnLargeFloor) {
   const std::string out = std::filesystem::temp_directory_path() / "sgraphs-demo-test-large-floor";
   const Json report = runScenario("large_floor", 84, out, 1.0);
