@@ -31,16 +31,16 @@ Json runScenario(const std::string& scenario, int domain, const std::string& out
   return Json::parse(in, nullptr, false);
 }
 
-// Alignments within direct_m (chains: chain_m) and 1 deg of ground truth, far from any wrong
+// Alignments within direct_m (chains: chain_m) and max_deg of ground truth, far from any wrong
 // match (metres, or a quarter turn). The error is measured at the peer's map origin, so a yaw
 // error counts once per metre between the two origins; a chain (a-b, b-c give a-c) adds up
 // the errors of its links. Both ends of a pair hold inverse transforms (T_a_b * T_b_a = I).
-void expectAlignmentsRight(const Json& report, double direct_m, double chain_m) {
+void expectAlignmentsRight(const Json& report, double direct_m, double chain_m, double max_deg = 1.0) {
   for (const auto& [name, agent] : report["agents"].items()) {
     for (const auto& [peer, error_m] : agent["alignment_error_m"].items()) {
       const bool direct = agent["alignment_via"][peer].size() == 2;
       EXPECT_LE(error_m.get<double>(), direct ? direct_m : chain_m) << name << " -> " << peer;
-      EXPECT_LE(agent["alignment_error_deg"][peer].get<double>(), 1.0) << name << " -> " << peer;
+      EXPECT_LE(agent["alignment_error_deg"][peer].get<double>(), max_deg) << name << " -> " << peer;
       ASSERT_TRUE(agent["alignment_consistency_m"].contains(peer)) << peer << " does not hold " << name;
       EXPECT_LE(agent["alignment_consistency_m"][peer].get<double>(), 0.01) << name << " <-> " << peer;
       EXPECT_LE(agent["alignment_consistency_deg"][peer].get<double>(), 0.05) << name << " <-> " << peer;
@@ -109,15 +109,11 @@ TEST(Demo, EightAgentsOnLargeFloor) {
   const std::string out = std::filesystem::temp_directory_path() / "sgraphs-demo-test-large-floor";
   const Json report = runScenario("large_floor", 84, out, 1.0);
   ASSERT_TRUE(report.contains("agents"));
+  expectAlignmentsRight(report, 0.25, 0.35, 0.4);
   const size_t peers = report["agents"].size() - 1;
   EXPECT_EQ(report["agents"].size(), 8u);
   for (const auto& [name, agent] : report["agents"].items()) {
     EXPECT_EQ(agent["alignment_error_m"].size(), peers) << name << " is not linked to every other agent";
-    for (const auto& [peer, error_m] : agent["alignment_error_m"].items()) {
-      const bool direct = agent["alignment_via"][peer].size() == 2;
-      EXPECT_LE(error_m.get<double>(), direct ? 0.25 : 0.35) << name << " -> " << peer;
-      EXPECT_LE(agent["alignment_error_deg"][peer].get<double>(), 0.4) << name << " -> " << peer;
-    }
     EXPECT_EQ(agent["rooms_in_map"], agent["rooms_gt"]) << name << ": every room, own or imported";
   }
 }
