@@ -144,6 +144,10 @@ int main(int argc, char** argv) {
     dds_delete(participant);
     return 4;
   }
+  /* Our writers have seen the reader; the reader may not yet have seen them, and a sample that
+   * arrives before it has is dropped without a trace (no gap to count). Give its side of
+   * discovery time to finish. */
+  dds_sleepfor(DDS_SECS(1));
 
   sensor_msgs_msg_dds__PointField_ fields[4];
   const char* names[4] = {"x", "y", "z", "intensity"};
