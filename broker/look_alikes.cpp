@@ -47,9 +47,28 @@ std::set<RoomId> OwnLookAlikes::update(const std::vector<OwnRoomView>& rooms,
   return twins;
 }
 
-void markTwins(std::vector<MatchHypothesis>& hypotheses, const std::set<RoomId>& own_twins) {
+std::set<RoomId> sizesRepeated(const std::vector<RoomSize>& rooms, const BrokerConfig& config) {
+  std::set<RoomId> repeated;
+  for (std::size_t i = 0; i < rooms.size(); ++i) {
+    for (std::size_t j = i + 1; j < rooms.size(); ++j) {
+      if (rooms[i].kind == rooms[j].kind &&
+          sizesCompatible(rooms[i].size_m, rooms[j].size_m, config.max_size_difference_m)) {
+        repeated.insert(rooms[i].id);
+        repeated.insert(rooms[j].id);
+      }
+    }
+  }
+  return repeated;
+}
+
+void markTwins(std::vector<MatchHypothesis>& hypotheses, const std::set<RoomId>& own_twins,
+               const std::set<RoomId>& own_repeated, const std::set<RoomId>& peer_repeated) {
   for (MatchHypothesis& h : hypotheses) {
     h.has_twin = own_twins.count(h.rooms.self_room) != 0;
+    if (h.four_wall && h.content_overlap < 0.0 && (own_repeated.count(h.rooms.self_room) != 0 ||
+                                    peer_repeated.count(h.rooms.peer_room) != 0)) {
+      h.has_twin = true;
+    }
     for (const MatchHypothesis& other : hypotheses) {
       const bool same_self = other.rooms.self_room == h.rooms.self_room;
       const bool same_peer = other.rooms.peer_room == h.rooms.peer_room;

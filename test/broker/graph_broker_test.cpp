@@ -134,6 +134,37 @@ TEST(GraphBroker, FirstRoomsWaitForASecondRoomEach) {
   EXPECT_FALSE(s.b.alignment("a").has_value());
 }
 
+// Two bare rooms of one size match as if they were one room: content cannot tell them apart.
+// a saw bare room 0 and a furnished one, b bare room 1 and another furnished one; they share
+// nothing, and the bare match puts b's furnished room on no room of a's. Since a's two rooms
+// are of one size, the bare room may be any room of that size: no alignment.
+TEST(GraphBroker, ABareRoomOfARepeatedSizeDoesNotAlignAlone) {
+  TwoAgents s;
+  std::mt19937 rng(5);
+  test::RoomSpec bare = test::officeRoom(6.0, 4.0);
+  bare.clutter.clear();
+  bare.doors[0].width_m = 2.0;  // a wide door: the half turn leaves its wall unmatched
+  test::RoomSpec other = test::officeRoom(6.0, 4.0);
+  other.clutter[0].min_room.x() -= 2.5;
+  other.clutter[0].max_room.x() -= 2.5;
+  const std::vector<test::PlacedRoom> row = {place(bare, 0.0, 0.0, 0.0), place(bare, 7.0, 0.0, 0.0),
+                                             place(test::officeRoom(6.0, 4.0), 14.0, 0.0, 0.0),
+                                             place(other, 35.0, 0.0, 0.0)};
+  s.a.setOwnRoom(test::ownRoomFor(row[0], s.T_world_a, 1, test::centreError(rng, 0.03)));
+  s.a.setOwnRoom(test::ownRoomFor(row[2], s.T_world_a, 2, test::centreError(rng, 0.03)));
+  s.b.setOwnRoom(test::ownRoomFor(row[1], s.T_world_b, 11, test::centreError(rng, 0.03)));
+  s.b.setOwnRoom(test::ownRoomFor(row[3], s.T_world_b, 12, test::centreError(rng, 0.03)));
+  shareDescriptors(s.a, s.b, {1, 2});
+  shareDescriptors(s.b, s.a, {11, 12});
+  test::exchange(s.a, s.b, 1.0);
+  const auto hypotheses = s.a.hypotheses("b");
+  ASSERT_TRUE(std::any_of(hypotheses.begin(), hypotheses.end(), [](const auto& h) {
+    return h.rooms.self_room == 1 && h.rooms.peer_room == 11 && h.content_overlap < 0.0 && h.has_twin;
+  })) << test::describeHypotheses(s.a, "b");
+  EXPECT_FALSE(s.a.alignment("b").has_value());
+  EXPECT_FALSE(s.b.alignment("a").has_value());
+}
+
 TEST(GraphBroker, BadSamplesAreRejectedAndCounted) {
   TwoAgents s(1);  // one room each is all this test needs
   std::mt19937 rng(5);

@@ -31,10 +31,11 @@ const sim::Simulation& simulation(const std::string& scenario) {
   return *sim;
 }
 
-Pair simulatePair(const std::string& scenario, const std::string& robot_a, const std::string& robot_b) {
+Pair simulatePair(const std::string& scenario, const std::string& robot_a, const std::string& robot_b,
+                  std::size_t max_keyframes) {
   const sim::Simulation& sim = simulation(scenario);
-  Pair pair{test::simulateAgentRooms(sim, robot_a, 1), test::simulateAgentRooms(sim, robot_b, 1),
-            Isometry3::Identity()};
+  Pair pair{test::simulateAgentRooms(sim, robot_a, 1, 0.03, max_keyframes),
+            test::simulateAgentRooms(sim, robot_b, 1, 0.03, max_keyframes), Isometry3::Identity()};
   pair.T_a_b = pair.a.T_world_odom.inverse() * pair.b.T_world_odom;
   return pair;
 }
@@ -59,13 +60,14 @@ struct Robots {
   const char* scenario;
   const char* a;
   const char* b;
+  std::size_t max_keyframes = 0;  // rooms from their first keyframes only (0: all of them)
 };
 
 class LookAlikeFloor : public ::testing::TestWithParam<Robots> {};
 
 TEST_P(LookAlikeFloor, AlignsOnTheSharedRoomsOnly) {
   const Robots robots = GetParam();
-  const Pair run = simulatePair(robots.scenario, robots.a, robots.b);
+  const Pair run = simulatePair(robots.scenario, robots.a, robots.b, robots.max_keyframes);
   broker::BrokerConfig ca, cb;
   ca.self_agent = "a";
   cb.self_agent = "b";
@@ -124,7 +126,8 @@ TEST_P(LookAlikeFloor, AlignsOnTheSharedRoomsOnly) {
 }
 
 std::string robotsName(const ::testing::TestParamInfo<Robots>& info) {
-  return std::string(info.param.a) + "_" + info.param.b;
+  return std::string(info.param.a) + "_" + info.param.b +
+         (info.param.max_keyframes > 0 ? "_first_" + std::to_string(info.param.max_keyframes) : "");
 }
 
 INSTANTIATE_TEST_SUITE_P(LargeFloor, LookAlikeFloor,
@@ -132,6 +135,12 @@ INSTANTIATE_TEST_SUITE_P(LargeFloor, LookAlikeFloor,
                                            Robots{"large_floor", "w1", "e1"}, Robots{"large_floor", "w3", "e3"},
                                            Robots{"large_floor", "e2", "e3"}, Robots{"large_floor", "e1", "e2"},
                                            Robots{"large_floor", "e0", "e3"}),
+                         robotsName);
+// Each room as the robot first sees it, from one keyframe at its door: partial views, some
+// (r0_south_3, r1_south_4: one box each) with no content in view.
+INSTANTIATE_TEST_SUITE_P(FirstViews, LookAlikeFloor,
+                         ::testing::Values(Robots{"large_floor", "w0", "e1", 1}, Robots{"large_floor", "w0", "e0", 1},
+                                           Robots{"large_floor", "w1", "e2", 1}),
                          robotsName);
 INSTANTIATE_TEST_SUITE_P(TwoSharedFarApart, LookAlikeFloor,
                          ::testing::Values(Robots{"two_shared_far_apart", "a", "b"}), robotsName);

@@ -34,6 +34,26 @@ TEST(LookAlikes, APeerRoomMatchingTwoOfOursMakesBothMatchesTwins) {
   EXPECT_FALSE(hs[1].has_twin);
 }
 
+// Rooms too bare for their content to be compared are twins of every room of their size.
+TEST(LookAlikes, ABareMatchIsATwinWhereItsSizeRepeats) {
+  broker::BrokerConfig config;
+  const std::set<broker::RoomId> own = broker::sizesRepeated(
+      {{1, broker::RoomKind::kFourWall, {5.8, 5.0}}, {2, broker::RoomKind::kFourWall, {5.0, 5.8}},
+       {3, broker::RoomKind::kFourWall, {4.0, 3.0}}, {4, broker::RoomKind::kTwoWall, {5.8, 5.0}}},
+      config);
+  EXPECT_EQ(own, (std::set<broker::RoomId>{1, 2}));  // the corridor is of another kind
+  std::vector<broker::MatchHypothesis> hs{match(1, 10), match(3, 11), match(2, 12), match(5, 13)};
+  hs[2].content_overlap = 0.95;  // furniture that registers vouches for the match
+  hs[3].four_wall = false;       // a corridor: never decides, its size does not matter here
+  broker::markTwins(hs, {}, own, {11});
+  EXPECT_TRUE(hs[0].has_twin);   // bare, and our room 1 has the size of our room 2
+  EXPECT_TRUE(hs[1].has_twin);   // bare, and the peer's room 11 has a look-alike on its map
+  EXPECT_FALSE(hs[2].has_twin);  // room 2's size repeats, but its content was compared
+  EXPECT_FALSE(hs[3].has_twin);
+  broker::markTwins(hs, {}, own, {});
+  EXPECT_FALSE(hs[1].has_twin);  // bare, of a size seen once on either map
+}
+
 // A 6 m x 5 m room sampled every 5 cm (walls 2.5 m high, floor), a box face at box_x.
 PointCloud furnished(double box_x, double box_y) {
   PointCloud points;

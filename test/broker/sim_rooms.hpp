@@ -29,7 +29,8 @@ struct SimAgent {
 };
 
 inline SimAgent simulateAgentRooms(const sim::Simulation& sim, const std::string& robot,
-                                   std::uint64_t seed, double centre_sigma_m = 0.03) {
+                                   std::uint64_t seed, double centre_sigma_m = 0.03,
+                                   std::size_t max_keyframes = 0) {
   const sim::RobotRun& run = *sim.robot(robot);
   const sim::Building& building = sim.building();
   SimAgent agent;
@@ -59,14 +60,14 @@ inline SimAgent simulateAgentRooms(const sim::Simulation& sim, const std::string
     last = T_world_sensor;
     have_last = true;
     if (frames[space].empty()) order.push_back(space);
-    frames[space].push_back(i);
+    if (max_keyframes == 0 || frames[space].size() < max_keyframes) frames[space].push_back(i);
   }
 
   std::mt19937 rng(static_cast<unsigned>(seed * 7919 + robot.size()));
   std::normal_distribution<double> noise(0.0, centre_sigma_m);
   broker::RoomId next_id = 1;
   for (const int s : order) {
-    if (frames[s].size() < 3) continue;
+    if (frames[s].size() < std::min<std::size_t>(3, max_keyframes == 0 ? 3 : max_keyframes)) continue;
     const sim::Space& space = building.spaces[s];
     std::vector<PointCloud> clouds;
     clouds.reserve(frames[s].size());
