@@ -250,8 +250,14 @@ void Daemon::handle(Event&& event) {
             }
           },
           [&](msg::RoomGeometry& s) {
-            spdlog::info("received the geometry of room {} from {} ({} points)", s.room_id(),
-                         s.owner().to_string(), s.points_room().size() / 3);
+            if (s.requester() == config_.agent.name) {
+              spdlog::info("received the geometry of room {} from {} ({} points)", s.room_id(),
+                           s.owner().to_string(), s.points_room().size() / 3);
+            } else {
+              spdlog::debug("heard the geometry of room {} from {} ({} points), the answer to {}",
+                            s.room_id(), s.owner().to_string(), s.points_room().size() / 3,
+                            s.requester().to_string());
+            }
             inbox().onRoomGeometry(s);
           },
           [&](msg::Alignment& s) { inbox().onAlignment(s); },

@@ -103,7 +103,9 @@ Transport::Transport(const dds::DdsConfig& config, const dds::SecurityConfig& se
       [this](msg::PlaneVertex&& s, const fdds::SampleInfo& info) {
         accept(std::move(s), info, topics::kPlaneVertices);
       });
-  // Requests and geometry not addressed to us are not ours to judge.
+  // Requests not addressed to us are not ours to judge. Geometry is taken whoever asked for it:
+  // an owner answers one revision once for every agent that asks within
+  // broker.geometry_share_s, so the others hear the answer addressed to the first.
   request_r_ =
       std::make_unique<dds::Reader<msg::GeometryRequest, msg::GeometryRequestPubSubType>>(
           p, topics::kGeometryRequests, K::kRequest, traffic_,
@@ -113,7 +115,7 @@ Transport::Transport(const dds::DdsConfig& config, const dds::SecurityConfig& se
   geometry_r_ = std::make_unique<dds::Reader<msg::RoomGeometry, msg::RoomGeometryPubSubType>>(
       p, topics::kRoomGeometry, K::kBulk, traffic_,
       [this](msg::RoomGeometry&& s, const fdds::SampleInfo& info) {
-        if (s.requester() == self_) accept(std::move(s), info, topics::kRoomGeometry);
+        accept(std::move(s), info, topics::kRoomGeometry);
       });
   alignment_r_ = std::make_unique<dds::Reader<msg::Alignment, msg::AlignmentPubSubType>>(
       p, topics::kAlignments, K::kState, traffic_,

@@ -171,7 +171,10 @@ TEST(TransportScale, ThreeHundredRoomsAndAThousandPlanesArriveWhole) {
   EXPECT_EQ(b.stop(), 0);
 }
 
-TEST(TransportScale, AMegabyteRoomGeometryCrossesUdp) {
+// The answer goes to the asker and is heard by every agent: an owner answers a room revision
+// once for all who ask within broker.geometry_share_s, and a listener that asked nothing
+// takes the geometry too.
+TEST(TransportScale, AMegabyteRoomGeometryCrossesUdpToEveryAgent) {
   const auto dir = testDir("geometry");
   constexpr int kPoints = 175'000;  // 3 int16 each: 1.05 MB of points
   auto udp = [](std::vector<std::string> extra) {
@@ -180,12 +183,17 @@ TEST(TransportScale, AMegabyteRoomGeometryCrossesUdp) {
   };
   AgentProcess owner("owner", dir, domain(kDefault, 6),
                      udp({"synthetic.rooms=1", "synthetic.geometry_points=" + std::to_string(kPoints)}));
+  AgentProcess listener("listener", dir, domain(kDefault, 6), udp({}));
+  ASSERT_TRUE(eventually(20s, [&] { return receivedEverything(listener, {{"owner", 1, 0}}); }))
+      << "the listener never heard of the owner's room";
   AgentProcess asker("asker", dir, domain(kDefault, 6), udp({"synthetic.request_geometry=true"}));
-  EXPECT_TRUE(eventually(30s, [&] {
-    const auto received = asker.read("received.json");
+  const auto hasGeometry = [&](const AgentProcess& agent) {
+    const auto received = agent.read("received.json");
     return received && (*received)["room_geometry"].contains("owner") &&
            (*received)["room_geometry"]["owner"]["0"] == kPoints;
-  })) << "the 1 MB geometry did not arrive whole over UDP";
+  };
+  EXPECT_TRUE(eventually(30s, [&] { return hasGeometry(asker); })) << "the 1 MB geometry did not arrive whole over UDP";
+  EXPECT_TRUE(eventually(5s, [&] { return hasGeometry(listener); })) << "the answer to another was not taken";
   // stats.json is rewritten every 0.2 s: the send shows in it shortly after the delivery.
   EXPECT_TRUE(eventually(2s, [&] {
     const auto stats = owner.read("stats.json");
@@ -194,6 +202,7 @@ TEST(TransportScale, AMegabyteRoomGeometryCrossesUdp) {
   }));
   EXPECT_EQ(owner.stop(), 0);
   EXPECT_EQ(asker.stop(), 0);
+  EXPECT_EQ(listener.stop(), 0);
 }
 
 TEST(AgentCli, BadConfigExitsTwoAndNamesTheKey) {
