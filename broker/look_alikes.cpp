@@ -65,10 +65,9 @@ void markTwins(std::vector<MatchHypothesis>& hypotheses, const std::set<RoomId>&
                const std::set<RoomId>& own_repeated, const std::set<RoomId>& peer_repeated) {
   for (MatchHypothesis& h : hypotheses) {
     h.has_twin = own_twins.count(h.rooms.self_room) != 0;
-    if (h.four_wall && h.content_overlap < 0.0 && (own_repeated.count(h.rooms.self_room) != 0 ||
-                                    peer_repeated.count(h.rooms.peer_room) != 0)) {
-      h.has_twin = true;
-    }
+    const bool size_repeats =
+        own_repeated.count(h.rooms.self_room) != 0 || peer_repeated.count(h.rooms.peer_room) != 0;
+    if (h.four_wall && h.content_overlap < 0.0 && size_repeats) h.has_twin = true;
     for (const MatchHypothesis& other : hypotheses) {
       const bool same_self = other.rooms.self_room == h.rooms.self_room;
       const bool same_peer = other.rooms.peer_room == h.rooms.peer_room;

@@ -58,9 +58,9 @@ std::set<RoomId> sizesRepeated(const std::vector<RoomSize>& rooms, const BrokerC
 
 // Sets has_twin on every hypothesis: its own room is in own_twins, or another hypothesis
 // matches its peer room to another room of ours, or its room of ours to another peer room, or
-// its four-wall rooms were too bare for their content to be compared (content_overlap < 0) while the
-// size of either repeats on its map (own_repeated, peer_repeated: sizesRepeated). Two bare
-// rooms of one size are the same room to every check, as any two identical rooms are.
+// its four-wall rooms were too bare for their content to be compared (content_overlap < 0)
+// while the size of either repeats on its map (own_repeated, peer_repeated: sizesRepeated).
+// Two bare rooms of one size are the same room to every check, as any two identical rooms are.
 void markTwins(std::vector<MatchHypothesis>& hypotheses, const std::set<RoomId>& own_twins,
                const std::set<RoomId>& own_repeated = {}, const std::set<RoomId>& peer_repeated = {});
 
