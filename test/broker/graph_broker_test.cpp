@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -18,6 +19,19 @@ using broker::RoomId;
 using test::place;
 using test::shareDescriptors;
 using test::TwoAgents;
+
+// a sees rooms `of_a` (ids 1, 2) and b rooms `of_b` (ids 11, 12), their centres off by
+// centre_sigma_m; each hears the other's descriptors, and one round of exchange follows.
+void seeTwoRoomsEach(TwoAgents& s, std::mt19937& rng, double centre_sigma_m,
+                     const std::array<test::PlacedRoom, 2>& of_a, const std::array<test::PlacedRoom, 2>& of_b) {
+  for (int i = 0; i < 2; ++i) {
+    s.a.setOwnRoom(test::ownRoomFor(of_a[i], s.T_world_a, 1 + i, test::centreError(rng, centre_sigma_m)));
+    s.b.setOwnRoom(test::ownRoomFor(of_b[i], s.T_world_b, 11 + i, test::centreError(rng, centre_sigma_m)));
+  }
+  shareDescriptors(s.a, s.b, {1, 2});
+  shareDescriptors(s.b, s.a, {11, 12});
+  test::exchange(s.a, s.b, 1.0);
+}
 
 TEST(GraphBroker, OneSharedRoomAlignsTwoAgents) {
   TwoAgents s;
@@ -95,13 +109,7 @@ TEST(GraphBroker, IdenticalRoomsInARowAreNeverAligned) {
   const test::RoomSpec spec = test::officeRoom(6.0, 4.0);
   const std::vector<test::PlacedRoom> row = {place(spec, 0.0, 0.0, 0.0), place(spec, 7.0, 0.0, 0.0),
                                              place(spec, 14.0, 0.0, 0.0)};
-  s.a.setOwnRoom(test::ownRoomFor(row[0], s.T_world_a, 1, test::centreError(rng, 0.05)));
-  s.a.setOwnRoom(test::ownRoomFor(row[1], s.T_world_a, 2, test::centreError(rng, 0.05)));
-  s.b.setOwnRoom(test::ownRoomFor(row[1], s.T_world_b, 11, test::centreError(rng, 0.05)));
-  s.b.setOwnRoom(test::ownRoomFor(row[2], s.T_world_b, 12, test::centreError(rng, 0.05)));
-  shareDescriptors(s.a, s.b, {1, 2});
-  shareDescriptors(s.b, s.a, {11, 12});
-  test::exchange(s.a, s.b, 1.0);
+  seeTwoRoomsEach(s, rng, 0.05, {row[0], row[1]}, {row[1], row[2]});
   EXPECT_FALSE(s.a.alignment("b").has_value());
   EXPECT_FALSE(s.b.alignment("a").has_value());
   const auto& rejected = s.a.rejected();
@@ -150,13 +158,7 @@ TEST(GraphBroker, ABareRoomOfARepeatedSizeDoesNotAlignAlone) {
   const std::vector<test::PlacedRoom> row = {place(bare, 0.0, 0.0, 0.0), place(bare, 7.0, 0.0, 0.0),
                                              place(test::officeRoom(6.0, 4.0), 14.0, 0.0, 0.0),
                                              place(other, 35.0, 0.0, 0.0)};
-  s.a.setOwnRoom(test::ownRoomFor(row[0], s.T_world_a, 1, test::centreError(rng, 0.03)));
-  s.a.setOwnRoom(test::ownRoomFor(row[2], s.T_world_a, 2, test::centreError(rng, 0.03)));
-  s.b.setOwnRoom(test::ownRoomFor(row[1], s.T_world_b, 11, test::centreError(rng, 0.03)));
-  s.b.setOwnRoom(test::ownRoomFor(row[3], s.T_world_b, 12, test::centreError(rng, 0.03)));
-  shareDescriptors(s.a, s.b, {1, 2});
-  shareDescriptors(s.b, s.a, {11, 12});
-  test::exchange(s.a, s.b, 1.0);
+  seeTwoRoomsEach(s, rng, 0.03, {row[0], row[2]}, {row[1], row[3]});
   const auto hypotheses = s.a.hypotheses("b");
   ASSERT_TRUE(std::any_of(hypotheses.begin(), hypotheses.end(), [](const auto& h) {
     return h.rooms.self_room == 1 && h.rooms.peer_room == 11 && h.content_overlap < 0.0 && h.has_twin;
