@@ -316,18 +316,19 @@ void GraphBroker::validatePair(const std::string& peer_name, Peer& peer, const R
 }
 
 void GraphBroker::updateAlignments(double now_s, BrokerOutput& out) {
+  std::vector<RoomSize> own_sizes;
+  for (const auto& [id, own] : own_) own_sizes.push_back({id, own.room.kind, own.room.size_m});
+  const std::set<RoomId> own_repeated = sizesRepeated(own_sizes, config_);
   for (auto& [name, peer] : peers_) {
     withdrawIfContradicted(peer, now_s, out);
     if (!peer.hypotheses_changed) continue;
     peer.hypotheses_changed = false;
     if (peer.hypotheses.empty()) continue;
-    std::vector<RoomSize> own_sizes, peer_sizes;
-    for (const auto& [id, own] : own_) own_sizes.push_back({id, own.room.kind, own.room.size_m});
+    std::vector<RoomSize> peer_sizes;
     for (const auto& [id, room] : peer.rooms) {
       peer_sizes.push_back({id, room.descriptor.kind, room.descriptor.size_m});
     }
-    markTwins(peer.hypotheses, own_twins_, sizesRepeated(own_sizes, config_),
-              sizesRepeated(peer_sizes, config_));
+    markTwins(peer.hypotheses, own_twins_, own_repeated, sizesRepeated(peer_sizes, config_));
     Selection selection = selectConsistentSet(peer.hypotheses, config_.consistency);
     const MapCheck map_check = checkOnMap(peer, selection);
     if (!selection.accepted) {

@@ -66,8 +66,9 @@ inline SimAgent simulateAgentRooms(const sim::Simulation& sim, const std::string
   std::mt19937 rng(static_cast<unsigned>(seed * 7919 + robot.size()));
   std::normal_distribution<double> noise(0.0, centre_sigma_m);
   broker::RoomId next_id = 1;
+  const std::size_t min_frames = max_keyframes == 0 ? 3 : std::min<std::size_t>(3, max_keyframes);
   for (const int s : order) {
-    if (frames[s].size() < std::min<std::size_t>(3, max_keyframes == 0 ? 3 : max_keyframes)) continue;
+    if (frames[s].size() < min_frames) continue;
     const sim::Space& space = building.spaces[s];
     std::vector<PointCloud> clouds;
     clouds.reserve(frames[s].size());

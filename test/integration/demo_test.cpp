@@ -102,8 +102,8 @@ TEST(Demo, FourAgentsOnOffice4) {
 // route. Every agent links to all seven others and ends with every space of the floor. The
 // map origins are up to 45 m apart, and a link's error at the peer's origin holds both maps'
 // drift along their corridors at the shared rooms (a few cm each, docs/BENCHMARKS.md). Seed 1
-// in real time: direct links within 12 cm, chains of up to five links within 20 cm and 0.2 deg;
-// the bounds leave room for the run-to-run spread. A wrong match is a room (6 m) off. Real time
+// in real time, two runs: direct links within 11-17 cm, chains of up to five links within
+// 18-22 cm, 0.18-0.26 deg; the bounds leave room for that run-to-run spread. A wrong match is a room (6 m) off. Real time
 // on two cores: about 6 minutes.
 TEST(Demo, EightAgentsOnLargeFloor) {
   const std::string out = std::filesystem::temp_directory_path() / "sgraphs-demo-test-large-floor";
