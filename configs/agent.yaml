@@ -157,6 +157,17 @@ slam:                             # the local S-Graph (agent/slam/slam_config.hp
     max_centre_distance_m: 1.0    # association: same floor, centres closer than this (m) ...
     min_shared_planes: 2          # ... and at least this many planes in common
     min_updates_to_keep: 3        # a room detected this often stays when later missed
+  matching:
+    enabled: true                 # register each keyframe onto the last ones: relative-pose factors beside the odometry
+    keyframes: 2                  # earlier keyframes each new one is registered onto
+    downsampling_m: 0.15          # voxel of the registered clouds (m)
+    voxel_m: 0.3                  # fine Gaussian voxel of the registration's target (m)
+    coarse_voxel_m: 1.0           # coarse stage before it (m); <= voxel_m: none
+    max_iterations: 20            # VGICP iterations per registration
+    point_sigma_m: 0.05           # a point's noise along its surface normal: scales the registration's information (m)
+    min_inlier_ratio: 0.6         # fraction of points in a target voxel to keep a registration
+    max_correction_m: 0.3         # a registration may move the odometry's guess this far (m) ...
+    max_correction_deg: 3.0       # ... and turn it this much, or it is dropped
   backend:                        # Ceres back end: windows, noise models, robust losses
     window_keyframes: 20          # windowed optimisation: the most recent keyframes
     full_every_keyframes: 10      # a full optimisation every this many keyframes
@@ -171,6 +182,7 @@ slam:                             # the local S-Graph (agent/slam/slam_config.hp
     plane_sigma_angle_deg: 0.1    # pose-plane factor: normal angles ...
     plane_sigma_distance_m: 0.02  # ... and offset (m)
     plane_huber: 1.0              # Huber scale on the whitened pose-plane residual
+    registration_huber: 1.0       # Huber scale of the keyframe registration factors
     room_sigma_m: 0.1             # room factors: mid-plane residual (m)
     room_huber: 1.0               # Huber scale of the room factors
     floor_sigma_m: 0.05           # floor-room factor: room origin on the floor plane (m)

@@ -35,6 +35,10 @@ void fields(A& a, slam::PlaneObservation& o) {
     o.max_keyframe);
 }
 template <class A>
+void fields(A& a, slam::RegistrationEdge& e) {
+  a(e.from, e.to, e.T_from_to, e.sqrt_information);
+}
+template <class A>
 void fields(A& a, slam::Room& r) {
   a(r.id, r.revision, r.source_agent, r.kind, r.centre_map, r.planes, r.axis_map, r.length_m,
     r.width_m, r.keyframes);
@@ -49,12 +53,12 @@ void fields(A& a, slam::RoomMapper::State& s) {
 }
 template <class A>
 void fields(A& a, slam::StageTimings& t) {
-  a(t.preprocess_s, t.planes_s, t.plane_mapping_s, t.rooms_s, t.optimisation_s, t.keyframes,
-    t.optimisations);
+  a(t.preprocess_s, t.planes_s, t.plane_mapping_s, t.rooms_s, t.optimisation_s, t.matching_s,
+    t.keyframes, t.optimisations);
 }
 template <class A>
 void fields(A& a, slam::SGraphState& s) {
-  a(s.odometry, s.keyframes, s.planes, s.observations, s.floor, s.rooms, s.last_keyframe_odom,
+  a(s.odometry, s.keyframes, s.planes, s.observations, s.registrations, s.floor, s.rooms, s.last_keyframe_odom,
     s.timings);
 }
 

@@ -26,7 +26,7 @@ struct StateError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr std::uint32_t kStateFormatVersion = 3;
+inline constexpr std::uint32_t kStateFormatVersion = 4;
 
 class StateStore {
  public:

@@ -5,6 +5,7 @@ find_package(Ceres 2.1 REQUIRED)
 
 add_library(sgraphs_slam
   keyframer.cpp
+  keyframe_matcher.cpp
   plane_extractor.cpp
   plane_mapper.cpp
   room_detector.cpp

@@ -115,6 +115,18 @@ BackendResult optimiseGraph(const BackendGraph& graph, const BackendConfig& conf
         nullptr, b.q[k - 1].data(), b.t[k - 1].data(), b.q[k].data(), b.t[k].data());
   }
 
+  // ... and the registrations of keyframes onto earlier ones (KeyframeMatcher), robust.
+  for (const RegistrationEdge& e : graph.registrations) {
+    if (e.to < first_free || e.from < 0 || e.to >= num_keyframes || e.from >= e.to) continue;
+    addPose(e.from);
+    addPose(e.to);
+    problem.AddResidualBlock(
+        OdometryFactor::Create(Eigen::Quaterniond(e.T_from_to.linear()), e.T_from_to.translation(),
+                               e.sqrt_information),
+        new ceres::HuberLoss(config.registration_huber), b.q[e.from].data(), b.t[e.from].data(),
+        b.q[e.to].data(), b.t[e.to].data());
+  }
+
   // Each free keyframe's roll and pitch against its odometry's (gravity-aligned odometry).
   if (config.gravity_sigma_deg > 0.0) {
     for (int k = first_free; k < num_keyframes; ++k) {

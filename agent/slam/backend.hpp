@@ -1,5 +1,5 @@
 // Backend: the Ceres problem over the S-Graph (DESIGN §6). Keyframe poses (quaternion +
-// translation, first pose fixed for the gauge) with odometry factors; planes on
+// translation, first pose fixed for the gauge) with odometry and registration factors; planes on
 // SphereManifold<3> x R with pose-plane factors; rooms with room-4-planes / room-2-planes
 // factors; the floor (ground plane) with floor-room factors. Robust (Huber) losses.
 //
@@ -25,6 +25,7 @@ struct BackendGraph {
   std::vector<Isometry3> T_odom_keyframe;  // raw odometry (edges between consecutive ones)
   std::vector<Plane> planes_map;           // index = plane id
   std::vector<PlaneObservation> observations;
+  std::vector<RegistrationEdge> registrations;  // keyframe-to-keyframe registrations
   std::vector<Room> rooms;
   int floor_plane = -1;
 };

@@ -68,6 +68,17 @@ struct Keyframe {
   std::shared_ptr<const PointCloud> points_keyframe;  // downsampled scan, keyframe frame
 };
 
+// A relative pose of two keyframes measured by registering their clouds (KeyframeMatcher): an
+// edge of the keyframe layer beside the odometry, with the registration's information.
+struct RegistrationEdge {
+  int from = -1;                        // the earlier keyframe (the registration's target)
+  int to = -1;                          // the later one (its source)
+  Isometry3 T_from_to = Isometry3::Identity();
+  // Square-root information of the odometry factor's residual (translation in the frame of
+  // `from`, then rotation); zero rows where the clouds do not observe a direction.
+  Matrix6 sqrt_information = Matrix6::Zero();
+};
+
 enum class RoomKind { kTwoWall, kFourWall };
 
 // A room vertex. Its frame has the origin at the room centre, at floor height, axes parallel

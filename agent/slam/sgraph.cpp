@@ -21,7 +21,8 @@ SGraph::SGraph(const SlamConfig& config, std::string agent)
       agent_(std::move(agent)),
       keyframer_(config.keyframer),
       plane_mapper_(config.plane_mapper),
-      room_mapper_(config.room_mapper) {
+      room_mapper_(config.room_mapper),
+      matcher_(config.matching) {
   if (config_.backend.asynchronous) backend_ = std::make_unique<Backend>(config_.backend);
 }
 
@@ -46,11 +47,16 @@ void SGraph::addKeyframe(double stamp_s, const Isometry3& T_odom_sensor,
 
   const Keyframe& keyframe = createKeyframe(stamp_s, T_odom_sensor, std::move(points_keyframe));
   t0 = Clock::now();
+  for (const RegistrationEdge& edge : matcher_.match(keyframe, keyframes_))
+    registrations_.push_back(edge);  // relative-pose factors beside the odometry
+  timings_.matching_s += secondsSince(t0);
+
+  t0 = Clock::now();
   associatePlanes(keyframe, detections);  // pose-plane factors (walls, floor, ceiling)
   updateFloor();
   timings_.plane_mapping_s += secondsSince(t0);
 
-  scheduleOptimisation();  // odometry + pose-plane + room + floor factors
+  scheduleOptimisation();  // odometry + registration + pose-plane + room + floor factors
 
   t0 = Clock::now();
   detectAndMapRooms();     // rooms from the (optimised) walls and the robot's path
@@ -170,6 +176,7 @@ BackendGraph SGraph::makeBackendGraph() const {
   }
   for (const PlaneLandmark& p : planes_) graph.planes_map.push_back(p.plane_map);
   graph.observations = observations_;
+  graph.registrations = registrations_;
   graph.rooms = room_mapper_.rooms();
   graph.floor_plane = floor_.plane;
   return graph;

@@ -21,6 +21,7 @@
 
 #include "agent/slam/backend.hpp"
 #include "agent/slam/graph_types.hpp"
+#include "agent/slam/keyframe_matcher.hpp"
 #include "agent/slam/keyframer.hpp"
 #include "agent/slam/plane_mapper.hpp"
 #include "agent/slam/room_mapper.hpp"
@@ -45,7 +46,7 @@ struct MapSnapshot {
 // Wall-clock seconds spent per stage (benchmarks).
 struct StageTimings {
   double preprocess_s = 0.0, planes_s = 0.0, plane_mapping_s = 0.0, rooms_s = 0.0,
-         optimisation_s = 0.0;
+         optimisation_s = 0.0, matching_s = 0.0;
   int keyframes = 0, optimisations = 0;
 };
 
@@ -56,6 +57,7 @@ struct SGraphState {
   std::vector<Keyframe> keyframes;  // with their downsampled clouds
   std::vector<PlaneLandmark> planes;
   std::vector<PlaneObservation> observations;
+  std::vector<RegistrationEdge> registrations;
   Floor floor;
   RoomMapper::State rooms;
   std::optional<Isometry3> last_keyframe_odom;  // the keyframer's last accepted pose
@@ -88,6 +90,7 @@ class SGraph {
   const std::vector<OdometrySample>& odometry() const { return odometry_; }
   const std::vector<Keyframe>& keyframes() const { return keyframes_; }
   const std::vector<PlaneLandmark>& planes() const { return planes_; }
+  const std::vector<RegistrationEdge>& registrations() const { return registrations_; }
   const std::vector<Room>& rooms() const { return room_mapper_.rooms(); }
   const Floor& floor() const { return floor_; }
   const StageTimings& timings() const { return timings_; }
@@ -112,11 +115,13 @@ class SGraph {
   Keyframer keyframer_;
   PlaneMapper plane_mapper_;
   RoomMapper room_mapper_;
+  KeyframeMatcher matcher_;
   std::unique_ptr<Backend> backend_;  // only in asynchronous mode
   std::vector<OdometrySample> odometry_;
   std::vector<Keyframe> keyframes_;
   std::vector<PlaneLandmark> planes_;
   std::vector<PlaneObservation> observations_;
+  std::vector<RegistrationEdge> registrations_;
   Floor floor_;
   StageTimings timings_;
 };

@@ -12,6 +12,7 @@ SGraphState SGraph::state() const {
   s.keyframes = keyframes_;
   s.planes = planes_;
   s.observations = observations_;
+  s.registrations = registrations_;
   s.floor = floor_;
   s.rooms = room_mapper_.state();
   s.last_keyframe_odom = keyframer_.last();
@@ -24,6 +25,7 @@ void SGraph::restore(SGraphState s) {
   keyframes_ = std::move(s.keyframes);
   planes_ = std::move(s.planes);
   observations_ = std::move(s.observations);
+  registrations_ = std::move(s.registrations);
   floor_ = s.floor;
   room_mapper_.restore(std::move(s.rooms));
   keyframer_.restore(s.last_keyframe_odom);

@@ -60,6 +60,22 @@ struct RoomMapperConfig {
   int min_updates_to_keep = 3;          // a room detected this often stays when later missed
 };
 
+// Registration of each keyframe onto the last ones (agent/slam/keyframe_matcher.hpp).
+struct KeyframeMatchingConfig {
+  bool enabled = true;
+  int keyframes = 2;                    // earlier keyframes each new one is registered onto
+  double downsampling_m = 0.15;         // voxel of the registered clouds (m)
+  double voxel_m = 0.3;                 // fine Gaussian voxel of the target (m)
+  double coarse_voxel_m = 1.0;          // coarse stage before it (m)
+  int max_iterations = 20;
+  // The registration's covariances are unit-free (a plane's normal at 1e-3 of its in-plane
+  // spread); a point's noise along its surface normal makes the information metric.
+  double point_sigma_m = 0.05;
+  double min_inlier_ratio = 0.6;        // fraction of points in a target voxel to keep the edge
+  double max_correction_m = 0.3;        // the edge may move the odometry's guess this far ...
+  double max_correction_deg = 3.0;      // ... and turn it this much
+};
+
 struct BackendConfig {
   int window_keyframes = 20;            // windowed optimisation: the most recent keyframes
   int full_every_keyframes = 10;        // a full optimisation every this many keyframes
@@ -82,6 +98,7 @@ struct BackendConfig {
   double plane_sigma_angle_deg = 0.1;
   double plane_sigma_distance_m = 0.02;
   double plane_huber = 1.0;             // Huber scale on the whitened residual
+  double registration_huber = 1.0;      // ... of the keyframe registration factors
   // Room factors: mid-plane residuals (m); floor-room: room origin on the floor plane.
   double room_sigma_m = 0.10;
   double room_huber = 1.0;
@@ -98,6 +115,7 @@ struct SlamConfig {
   PlaneMapperConfig plane_mapper;
   RoomDetectorConfig rooms;
   RoomMapperConfig room_mapper;
+  KeyframeMatchingConfig matching;
   BackendConfig backend;
 };
 

@@ -2,6 +2,8 @@ if(TARGET sgraphs_slam)
   sgraphs_add_test(slam_frontend_test SOURCES frontend_test.cpp
                    LIBS sgraphs_slam nlohmann_json::nlohmann_json LABELS unit)
   sgraphs_add_test(slam_backend_test SOURCES backend_test.cpp LIBS sgraphs_slam LABELS unit)
+  sgraphs_add_test(slam_keyframe_matcher_test SOURCES keyframe_matcher_test.cpp LIBS sgraphs_slam
+                   LABELS unit)
   sgraphs_add_test(slam_room_mapper_test SOURCES room_mapper_test.cpp LIBS sgraphs_slam LABELS unit)
 endif()
 if(TARGET sgraphs_eval)

@@ -1,5 +1,6 @@
 // End to end on construction_site: each robot alone, three seeds, and the asynchronous back
-// end, also when it lags many keyframes behind the front end (min_job_s).
+// end, also when it lags many keyframes behind the front end (min_job_s); and one robot of
+// large_floor with and without the keyframe registrations.
 // S-Graph ATE <= 0.5 x odometry ATE; every room the robot walked through detected
 // (recall >= 0.9), no phantom rooms (precision >= 0.95), centre error <= 0.15 m.
 #include <gtest/gtest.h>
@@ -25,43 +26,51 @@ struct Case {
   double min_job_s = 0.0;     // asynchronous: a slow back end, many keyframes behind
 };
 
+// One robot of a scenario through runOffline, evaluated against the simulator's ground truth.
+// The ground truth is laid out as sgraphs-sim export writes it (DIR/world.yaml,
+// DIR/<robot>/groundtruth.tum), so that a failing run can be inspected with sgraphs-eval.
+struct Run {
+  OfflineResult run;
+  eval::AgentEvaluation e;
+};
+Run runAlone(const std::string& scenario, std::uint64_t seed, const std::string& robot,
+             const SlamConfig& config, const std::string& tag) {
+  const sim::Simulation simulation(sim::loadScenario(scenario), seed, robot);
+  const sim::GroundTruth gt = sim::groundTruthOf(simulation);
+  const std::filesystem::path dir = std::filesystem::path(SGRAPHS_BIN_DIR) / ".." / "test-output" /
+                                    ("slam_e2e_" + scenario + "_" + robot + "_" +
+                                     std::to_string(seed) + tag);
+  std::filesystem::create_directories(dir / robot);
+  std::string error;
+  Run r;
+  EXPECT_TRUE(sim::writeWorldYaml(gt, (dir / "world.yaml").string(), &error)) << error;
+  EXPECT_TRUE(sim::writeTum(sim::groundTruthTrajectory(simulation, robot),
+                            (dir / robot / "groundtruth.tum").string(), &error)) << error;
+  auto source = sim::makeSimSource(scenario, seed, robot);
+  r.run = runOffline(*source, config, dir.string());
+  EXPECT_TRUE(r.run.ok) << r.run.error;
+  EXPECT_TRUE(eval::evaluateAgent(gt, robot, (dir / robot / "groundtruth.tum").string(),
+                                  dir.string(), r.e, error)) << error;
+  std::cout << scenario << " " << robot << " seed " << seed << tag << ": keyframes "
+            << r.run.keyframes << ", planes " << r.run.planes << ", rooms " << r.run.rooms
+            << ", ATE " << r.e.ate.rmse_m << " m, odometry " << r.e.odometry_ate.rmse_m
+            << " m, precision " << r.e.rooms.rooms_precision << ", recall "
+            << r.e.rooms.rooms_recall << ", centre error mean " << r.e.rooms.room_centre_error_m
+            << " max " << r.e.rooms.room_centre_error_max_m << " m, real-time x"
+            << r.run.realTimeFactor() << '\n';
+  return r;
+}
+
 class ConstructionSite : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
   const Case c = GetParam();
-  const sim::Simulation simulation(sim::loadScenario("construction_site"), c.seed, c.robot);
-  const sim::GroundTruth gt = sim::groundTruthOf(simulation);
-  const std::filesystem::path dir = std::filesystem::path(SGRAPHS_BIN_DIR) / ".." / "test-output" /
-                                    ("slam_e2e_" + c.robot + "_" + std::to_string(c.seed) +
-                                     (c.asynchronous ? "_async" : "") +
-                                     (c.min_job_s > 0.0 ? "_slow" : ""));
-  std::filesystem::create_directories(dir);
-  std::string error;
-  // Ground truth as sgraphs-sim export lays it out (DIR/world.yaml, DIR/<robot>/groundtruth.tum)
-  // so that a failing run can be inspected with sgraphs-eval.
-  ASSERT_TRUE(sim::writeWorldYaml(gt, (dir / "world.yaml").string(), &error)) << error;
-  std::filesystem::create_directories(dir / c.robot);
-  ASSERT_TRUE(sim::writeTum(sim::groundTruthTrajectory(simulation, c.robot),
-                            (dir / c.robot / "groundtruth.tum").string(), &error)) << error;
-  ASSERT_TRUE(sim::writeTum(sim::groundTruthTrajectory(simulation, c.robot),
-                            (dir / "groundtruth.tum").string(), &error)) << error;
-
-  auto source = sim::makeSimSource("construction_site", c.seed, c.robot);
   SlamConfig config;
   config.backend.asynchronous = c.asynchronous;
   config.backend.min_job_s = c.min_job_s;
-  const OfflineResult run = runOffline(*source, config, dir.string());
-  ASSERT_TRUE(run.ok) << run.error;
-
-  eval::AgentEvaluation e;
-  ASSERT_TRUE(eval::evaluateAgent(gt, c.robot, (dir / "groundtruth.tum").string(), dir.string(), e,
-                                  error)) << error;
-  std::cout << c.robot << " seed " << c.seed << ": keyframes " << run.keyframes << ", planes "
-            << run.planes << ", rooms " << run.rooms << ", ATE " << e.ate.rmse_m << " m, odometry "
-            << e.odometry_ate.rmse_m << " m, precision " << e.rooms.rooms_precision << ", recall "
-            << e.rooms.rooms_recall << ", centre error mean " << e.rooms.room_centre_error_m
-            << " max " << e.rooms.room_centre_error_max_m << " m, real-time x"
-            << run.realTimeFactor() << '\n';
+  const Run r = runAlone("construction_site", c.seed, c.robot, config,
+                         std::string(c.asynchronous ? "_async" : "") + (c.min_job_s > 0.0 ? "_slow" : ""));
+  const eval::AgentEvaluation& e = r.e;
   EXPECT_LE(e.ate.rmse_m, 0.5 * e.odometry_ate.rmse_m);
   EXPECT_GE(e.rooms.rooms_recall, 0.9);
   EXPECT_GE(e.rooms.rooms_precision, 0.95);
@@ -69,6 +78,21 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
   // idle machine b seed 2 then ends with one room 15 cm off (mean 3.9 cm against 1.0 cm), the
   // graph itself as good (ATE 7 mm). These cases guard against divergence; their rooms get 25 cm.
   EXPECT_LE(e.rooms.room_centre_error_max_m, c.min_job_s > 0.0 ? 0.25 : 0.15);
+}
+
+// large_floor's w1 walks 10 m of corridor between rooms, whose walls say nothing along it: the
+// odometry's drift there (2 cm/sqrt(m)) is what the map keeps, unless the keyframes'
+// registrations (door jambs, the rooms seen through the doors) observe it. Seed 1: ATE 3.0 cm
+// without them, 1.0 cm with them (2026-12-24).
+TEST(LargeFloor, KeyframeRegistrationsHoldTheMapAlongItsCorridors) {
+  SlamConfig without;
+  without.matching.enabled = false;
+  const Run plain = runAlone("large_floor", 1, "w1", without, "_no_matching");
+  const Run matched = runAlone("large_floor", 1, "w1", SlamConfig{}, "");
+  EXPECT_LE(matched.e.ate.rmse_m, 0.6 * plain.e.ate.rmse_m);
+  EXPECT_LE(matched.e.ate.rmse_m, 0.02);
+  EXPECT_GE(matched.e.rooms.rooms_recall, 0.9);
+  EXPECT_GE(matched.e.rooms.rooms_precision, 0.95);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, ConstructionSite,
