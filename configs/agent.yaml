@@ -165,6 +165,7 @@ slam:                             # the local S-Graph (agent/slam/slam_config.hp
     coarse_voxel_m: 1.0           # coarse stage before it (m); <= voxel_m: none
     max_iterations: 20            # VGICP iterations per registration
     point_sigma_m: 0.05           # a point's noise along its surface normal: scales the registration's information (m)
+    min_information_ratio: 0.01   # translations observed less than this fraction of the best one are left to the odometry
     min_inlier_ratio: 0.6         # fraction of points in a target voxel to keep a registration
     max_correction_m: 0.3         # a registration may move the odometry's guess this far (m) ...
     max_correction_deg: 3.0       # ... and turn it this much, or it is dropped

@@ -239,6 +239,8 @@ Keys slamKeys(slam::SlamConfig& s) {
        "VGICP iterations per registration"},
       {"slam.matching.point_sigma_m", &s.matching.point_sigma_m, above(0),
        "a point's noise along its surface normal: scales the registration's information (m)"},
+      {"slam.matching.min_information_ratio", &s.matching.min_information_ratio, within(0, 1),
+       "translations observed less than this fraction of the best one are left to the odometry"},
       {"slam.matching.min_inlier_ratio", &s.matching.min_inlier_ratio, within(0, 1),
        "fraction of points in a target voxel to keep a registration"},
       {"slam.matching.max_correction_m", &s.matching.max_correction_m, above(0),

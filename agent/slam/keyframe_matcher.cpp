@@ -4,14 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sgraphs::slam {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-// Normal-direction variance of the registration's regularised point covariances
-// (common/registration/covariance.cpp): the unit its Hessian is expressed in.
-constexpr double kRegularisedNormalVariance = 1e-3;
+// A target voxel is a piece of surface when its smallest covariance eigenvalue is below this
+// fraction of the middle one (the regularised point covariances are 1e-3 : 1 : 1 on a plane).
+constexpr double kPlanarEigenvalueRatio = 0.1;
 
 RegistrationSettings registrationSettings(const KeyframeMatchingConfig& c) {
   RegistrationSettings s;
@@ -74,19 +75,44 @@ std::vector<RegistrationEdge> KeyframeMatcher::match(const Keyframe& keyframe,
     edge.from = j;
     edge.to = keyframe.id;
     edge.T_from_to = orthonormalised(r.T_target_source);
-    edge.sqrt_information = sqrtInformation(r.H, edge.T_from_to, config_);
+    edge.sqrt_information = sqrtInformation(
+        surfaceInformation(target->maps.back(), source.cloud.points, edge.T_from_to), edge.T_from_to,
+        config_);
     if (!edge.sqrt_information.allFinite()) continue;
     edges.push_back(edge);
   }
   return edges;
 }
 
+Matrix6 KeyframeMatcher::surfaceInformation(const GaussianVoxelMap& target, const PointCloud& source,
+                                            const Isometry3& T_target_source) {
+  Matrix6 H = Matrix6::Zero();
+  const Matrix3& R = T_target_source.linear();
+  for (const Vector3& p : source) {
+    const Vector3 q = T_target_source * p;
+    const std::optional<VoxelKey> key = voxelKeyOf(q, target.inverseResolution());
+    const GaussianVoxel* voxel = key ? target.find(*key) : nullptr;
+    if (!voxel || voxel->count == 0) continue;
+    Eigen::SelfAdjointEigenSolver<Matrix3> solver;
+    solver.computeDirect(voxel->covariance);
+    const Vector3 values = solver.eigenvalues();  // increasing
+    if (!(values(0) < kPlanarEigenvalueRatio * values(1))) continue;
+    const Vector3 n = solver.eigenvectors().col(0);
+    // d/d(rho, phi) of n . (T exp(rho, phi) p): n^T R [I, -[p]x].
+    Eigen::Matrix<double, 1, 6> J;
+    J.head<3>() = n.transpose() * R;
+    J.tail<3>() = -(n.transpose() * R) * skew(p);
+    H.noalias() += J.transpose() * J;
+  }
+  return H;
+}
+
 Matrix6 KeyframeMatcher::sqrtInformation(const Matrix6& H, const Isometry3& T_from_to,
                                          const KeyframeMatchingConfig& config) {
-  // H counts each correspondence with normal variance kRegularisedNormalVariance; the metric
-  // information has the point's own variance there.
+  // H counts each point-to-surface residual with unit variance; a point's own variance along
+  // its normal makes it metric.
   const double sigma = std::max(config.point_sigma_m, 1e-4);
-  Matrix6 information = H * (kRegularisedNormalVariance / (sigma * sigma));
+  Matrix6 information = H / (sigma * sigma);
   for (int i : {3, 4}) {  // roll and pitch: not solved (gravity-aligned registration)
     information.row(i).setZero();
     information.col(i).setZero();
@@ -95,7 +121,22 @@ Matrix6 KeyframeMatcher::sqrtInformation(const Matrix6& H, const Isometry3& T_fr
   // R rho (in the frame of `from`), its rotation residual phi.
   Matrix6 J_inv_T = Matrix6::Identity();
   J_inv_T.topLeftCorner<3, 3>() = T_from_to.linear();
-  const Matrix6 residual_information = J_inv_T * information * J_inv_T.transpose();
+  Matrix6 residual_information = J_inv_T * information * J_inv_T.transpose();
+  // Degenerate directions (Zhang, Kaess and Singh, "On Degeneracy of Optimization-based State
+  // Estimation Problems", ICRA 2016): a translation the clouds observe far less than their
+  // best one is only the surface normals' noise (a bare corridor, along it). It is projected
+  // out, and the odometry alone decides there.
+  const Eigen::SelfAdjointEigenSolver<Matrix3> translation(
+      residual_information.topLeftCorner<3, 3>());
+  const double best = translation.eigenvalues().maxCoeff();
+  Matrix6 keep = Matrix6::Identity();
+  for (int i = 0; i < 3; ++i) {
+    if (translation.eigenvalues()(i) < config.min_information_ratio * best) {
+      const Vector3 v = translation.eigenvectors().col(i);
+      keep.topLeftCorner<3, 3>() -= v * v.transpose();
+    }
+  }
+  residual_information = keep * residual_information * keep;
   const Eigen::SelfAdjointEigenSolver<Matrix6> solver(0.5 * (residual_information +
                                                              residual_information.transpose()));
   const Vector6 values = solver.eigenvalues().cwiseMax(0.0).cwiseSqrt();

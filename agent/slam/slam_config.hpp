@@ -68,9 +68,12 @@ struct KeyframeMatchingConfig {
   double voxel_m = 0.3;                 // fine Gaussian voxel of the target (m)
   double coarse_voxel_m = 1.0;          // coarse stage before it (m)
   int max_iterations = 20;
-  // The registration's covariances are unit-free (a plane's normal at 1e-3 of its in-plane
-  // spread); a point's noise along its surface normal makes the information metric.
+  // Weight of each point's distance to the target surface: more than the range noise, for
+  // the points of one keyframe are not independent (the same wall, the same voxel).
   double point_sigma_m = 0.05;
+  // A direction of translation whose information is below this fraction of the best
+  // observed one is degenerate (along a bare corridor): the edge says nothing there.
+  double min_information_ratio = 0.01;
   double min_inlier_ratio = 0.6;        // fraction of points in a target voxel to keep the edge
   double max_correction_m = 0.3;        // the edge may move the odometry's guess this far ...
   double max_correction_deg = 3.0;      // ... and turn it this much

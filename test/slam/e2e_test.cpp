@@ -29,11 +29,11 @@ struct Case {
 // One robot of a scenario through runOffline, evaluated against the simulator's ground truth.
 // The ground truth is laid out as sgraphs-sim export writes it (DIR/world.yaml,
 // DIR/<robot>/groundtruth.tum), so that a failing run can be inspected with sgraphs-eval.
-struct Run {
+struct RobotRun {
   OfflineResult run;
   eval::AgentEvaluation e;
 };
-Run runAlone(const std::string& scenario, std::uint64_t seed, const std::string& robot,
+RobotRun runAlone(const std::string& scenario, std::uint64_t seed, const std::string& robot,
              const SlamConfig& config, const std::string& tag) {
   const sim::Simulation simulation(sim::loadScenario(scenario), seed, robot);
   const sim::GroundTruth gt = sim::groundTruthOf(simulation);
@@ -42,7 +42,7 @@ Run runAlone(const std::string& scenario, std::uint64_t seed, const std::string&
                                      std::to_string(seed) + tag);
   std::filesystem::create_directories(dir / robot);
   std::string error;
-  Run r;
+  RobotRun r;
   EXPECT_TRUE(sim::writeWorldYaml(gt, (dir / "world.yaml").string(), &error)) << error;
   EXPECT_TRUE(sim::writeTum(sim::groundTruthTrajectory(simulation, robot),
                             (dir / robot / "groundtruth.tum").string(), &error)) << error;
@@ -68,7 +68,7 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
   SlamConfig config;
   config.backend.asynchronous = c.asynchronous;
   config.backend.min_job_s = c.min_job_s;
-  const Run r = runAlone("construction_site", c.seed, c.robot, config,
+  const RobotRun r = runAlone("construction_site", c.seed, c.robot, config,
                          std::string(c.asynchronous ? "_async" : "") + (c.min_job_s > 0.0 ? "_slow" : ""));
   const eval::AgentEvaluation& e = r.e;
   EXPECT_LE(e.ate.rmse_m, 0.5 * e.odometry_ate.rmse_m);
@@ -87,8 +87,8 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
 TEST(LargeFloor, KeyframeRegistrationsHoldTheMapAlongItsCorridors) {
   SlamConfig without;
   without.matching.enabled = false;
-  const Run plain = runAlone("large_floor", 1, "w1", without, "_no_matching");
-  const Run matched = runAlone("large_floor", 1, "w1", SlamConfig{}, "");
+  const RobotRun plain = runAlone("large_floor", 1, "w1", without, "_no_matching");
+  const RobotRun matched = runAlone("large_floor", 1, "w1", SlamConfig{}, "");
   EXPECT_LE(matched.e.ate.rmse_m, 0.6 * plain.e.ate.rmse_m);
   EXPECT_LE(matched.e.ate.rmse_m, 0.02);
   EXPECT_GE(matched.e.rooms.rooms_recall, 0.9);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include "agent/slam/keyframe_matcher.hpp"
@@ -11,32 +12,35 @@
 namespace sgraphs::slam {
 namespace {
 
-// A 2 m wide corridor along x (walls at y = +-1, floor and ceiling), sampled every 5 cm. With
-// doors, the north wall has two 1 m openings and the rooms behind them show their back walls
-// (y = 4) and the door reveals (the wall is 0.15 m thick).
+// A 2 m wide corridor along x (walls at y = +-1, floor and ceiling, 50 m long so that its ends
+// weigh little), points drawn uniformly at about 400 per square metre. With doors, the north
+// wall has two 1 m openings into 3 m x 3 m rooms: their side and back walls show through them.
 PointCloud corridor(bool doors) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   PointCloud points;
-  auto open = [&](double x) { return doors && ((x > 1.0 && x < 2.0) || (x > -4.0 && x < -3.0)); };
-  for (double x = -12.0; x <= 12.0; x += 0.05) {
-    for (double z = 0.05; z < 2.5; z += 0.05) {
-      points.push_back(Vector3(x, -1.0, z));
-      if (!open(x)) points.push_back(Vector3(x, 1.0, z));
-    }
-    for (double y = -0.95; y < 1.0; y += 0.05) {
-      points.push_back(Vector3(x, y, 0.0));
-      points.push_back(Vector3(x, y, 2.5));
-    }
+  // A rectangle from `origin` spanned by u and v.
+  auto sample = [&](const Vector3& origin, const Vector3& u, const Vector3& v) {
+    const int n = static_cast<int>(400.0 * u.norm() * v.norm());
+    for (int i = 0; i < n; ++i) points.push_back(origin + unit(rng) * u + unit(rng) * v);
+  };
+  const Vector3 up(0.0, 0.0, 2.5);
+  const std::vector<double> door_x = doors ? std::vector<double>{-4.0, 1.0} : std::vector<double>{};
+  sample(Vector3(-25.0, -1.0, 0.0), Vector3(50.0, 0.0, 0.0), up);  // south wall
+  double x = -25.0;  // north wall, broken by the doors
+  for (double d : door_x) {
+    sample(Vector3(x, 1.0, 0.0), Vector3(d - x, 0.0, 0.0), up);
+    x = d + 1.0;
   }
-  if (doors) {
-    for (double x0 : {-4.0, 1.0}) {
-      for (double z = 0.05; z < 2.5; z += 0.05) {
-        for (double x = x0 - 1.0; x <= x0 + 2.0; x += 0.05) points.push_back(Vector3(x, 4.0, z));
-        for (double y = 1.0; y <= 1.15; y += 0.05) {
-          points.push_back(Vector3(x0, y, z));
-          points.push_back(Vector3(x0 + 1.0, y, z));
-        }
-      }
-    }
+  sample(Vector3(x, 1.0, 0.0), Vector3(25.0 - x, 0.0, 0.0), up);
+  sample(Vector3(-25.0, -1.0, 0.0), Vector3(50.0, 0.0, 0.0), Vector3(0.0, 2.0, 0.0));  // floor
+  sample(Vector3(-25.0, -1.0, 2.5), Vector3(50.0, 0.0, 0.0), Vector3(0.0, 2.0, 0.0));  // ceiling
+  for (double d : door_x) {
+    sample(Vector3(d - 1.0, 4.0, 0.0), Vector3(3.0, 0.0, 0.0), up);  // back wall
+    sample(Vector3(d - 1.0, 1.15, 0.0), Vector3(0.0, 2.85, 0.0), up);  // side walls
+    sample(Vector3(d + 2.0, 1.15, 0.0), Vector3(0.0, 2.85, 0.0), up);
+    sample(Vector3(d - 1.0, 1.15, 0.0), Vector3(1.0, 0.0, 0.0), up);  // the wall's room side
+    sample(Vector3(d + 1.0, 1.15, 0.0), Vector3(1.0, 0.0, 0.0), up);
   }
   return points;
 }
@@ -50,7 +54,7 @@ Keyframe keyframeAt(int id, const PointCloud& world, const Isometry3& T_world_ke
   const Isometry3 T_keyframe_world = T_world_keyframe.inverse();
   for (const Vector3& p : world) {
     const Vector3 q = T_keyframe_world * p;
-    if (q.norm() < 15.0) points.push_back(q + Vector3(noise(rng), noise(rng), noise(rng)));
+    if (q.norm() < 40.0) points.push_back(q + Vector3(noise(rng), noise(rng), noise(rng)));
   }
   Keyframe k;
   k.id = id;
