@@ -29,6 +29,7 @@ void BM_PipelineConstructionSite(benchmark::State& state, const char* robot) {
     state.counters["preprocess_ms_per_kf"] = 1e3 * r.stages.preprocess_s / kf;
     state.counters["planes_ms_per_kf"] = 1e3 * r.stages.planes_s / kf;
     state.counters["plane_mapping_ms_per_kf"] = 1e3 * r.stages.plane_mapping_s / kf;
+    state.counters["matching_ms_per_kf"] = 1e3 * r.stages.matching_s / kf;
     state.counters["rooms_ms_per_kf"] = 1e3 * r.stages.rooms_s / kf;
     state.counters["optimisation_ms_per_kf"] = 1e3 * r.stages.optimisation_s / kf;
   }
