@@ -58,8 +58,8 @@ void fields(A& a, slam::StageTimings& t) {
 }
 template <class A>
 void fields(A& a, slam::SGraphState& s) {
-  a(s.odometry, s.keyframes, s.planes, s.observations, s.registrations, s.floor, s.rooms, s.last_keyframe_odom,
-    s.timings);
+  a(s.odometry, s.keyframes, s.planes, s.observations, s.registrations, s.floor, s.rooms,
+    s.last_keyframe_odom, s.timings);
 }
 
 template <class A>

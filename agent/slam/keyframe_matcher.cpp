@@ -76,15 +76,16 @@ std::vector<RegistrationEdge> KeyframeMatcher::match(const Keyframe& keyframe,
     edge.to = keyframe.id;
     edge.T_from_to = orthonormalised(r.T_target_source);
     edge.sqrt_information = sqrtInformation(
-        surfaceInformation(target->maps.back(), source.cloud.points, edge.T_from_to), edge.T_from_to,
-        config_);
+        surfaceInformation(target->maps.back(), source.cloud.points, edge.T_from_to),
+        edge.T_from_to, config_);
     if (!edge.sqrt_information.allFinite()) continue;
     edges.push_back(edge);
   }
   return edges;
 }
 
-Matrix6 KeyframeMatcher::surfaceInformation(const GaussianVoxelMap& target, const PointCloud& source,
+Matrix6 KeyframeMatcher::surfaceInformation(const GaussianVoxelMap& target,
+                                            const PointCloud& source,
                                             const Isometry3& T_target_source) {
   Matrix6 H = Matrix6::Zero();
   const Matrix3& R = T_target_source.linear();
@@ -137,8 +138,8 @@ Matrix6 KeyframeMatcher::sqrtInformation(const Matrix6& H, const Isometry3& T_fr
     }
   }
   residual_information = keep * residual_information * keep;
-  const Eigen::SelfAdjointEigenSolver<Matrix6> solver(0.5 * (residual_information +
-                                                             residual_information.transpose()));
+  const Eigen::SelfAdjointEigenSolver<Matrix6> solver(
+      0.5 * (residual_information + residual_information.transpose()));
   const Vector6 values = solver.eigenvalues().cwiseMax(0.0).cwiseSqrt();
   return values.asDiagonal() * solver.eigenvectors().transpose();
 }

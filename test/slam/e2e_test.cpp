@@ -68,8 +68,9 @@ TEST_P(ConstructionSite, SGraphBeatsOdometryAndFindsTheVisitedRooms) {
   SlamConfig config;
   config.backend.asynchronous = c.asynchronous;
   config.backend.min_job_s = c.min_job_s;
-  const RobotRun r = runAlone("construction_site", c.seed, c.robot, config,
-                         std::string(c.asynchronous ? "_async" : "") + (c.min_job_s > 0.0 ? "_slow" : ""));
+  const std::string tag =
+      std::string(c.asynchronous ? "_async" : "") + (c.min_job_s > 0.0 ? "_slow" : "");
+  const RobotRun r = runAlone("construction_site", c.seed, c.robot, config, tag);
   const eval::AgentEvaluation& e = r.e;
   EXPECT_LE(e.ate.rmse_m, 0.5 * e.odometry_ate.rmse_m);
   EXPECT_GE(e.rooms.rooms_recall, 0.9);

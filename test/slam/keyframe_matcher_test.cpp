@@ -1,13 +1,13 @@
 // KeyframeMatcher on synthetic corridors: where door openings break the corridor's symmetry,
 // a keyframe's registration corrects the odometry along it; in a bare corridor the edge
 // carries no information along it; a registration far from the odometry is dropped.
+#include "agent/slam/keyframe_matcher.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
 #include <random>
-
-#include "agent/slam/keyframe_matcher.hpp"
 
 namespace sgraphs::slam {
 namespace {
@@ -36,7 +36,7 @@ PointCloud corridor(bool doors) {
   sample(Vector3(-25.0, -1.0, 0.0), Vector3(50.0, 0.0, 0.0), Vector3(0.0, 2.0, 0.0));  // floor
   sample(Vector3(-25.0, -1.0, 2.5), Vector3(50.0, 0.0, 0.0), Vector3(0.0, 2.0, 0.0));  // ceiling
   for (double d : door_x) {
-    sample(Vector3(d - 1.0, 4.0, 0.0), Vector3(3.0, 0.0, 0.0), up);  // back wall
+    sample(Vector3(d - 1.0, 4.0, 0.0), Vector3(3.0, 0.0, 0.0), up);    // back wall
     sample(Vector3(d - 1.0, 1.15, 0.0), Vector3(0.0, 2.85, 0.0), up);  // side walls
     sample(Vector3(d + 2.0, 1.15, 0.0), Vector3(0.0, 2.85, 0.0), up);
     sample(Vector3(d - 1.0, 1.15, 0.0), Vector3(1.0, 0.0, 0.0), up);  // the wall's room side
@@ -116,12 +116,13 @@ TEST(KeyframeMatcher, RegistersOntoTheConfiguredNumberOfEarlierKeyframes) {
   const PointCloud world = corridor(true);
   std::vector<Keyframe> keyframes;
   for (int k = 0; k < 4; ++k)
-    keyframes.push_back(keyframeAt(k, world, translation(0.8 * k, 0.0), translation(0.8 * k, 0.0),
-                                   10 + k));
+    keyframes.push_back(
+        keyframeAt(k, world, translation(0.8 * k, 0.0), translation(0.8 * k, 0.0), 10 + k));
   KeyframeMatchingConfig config;
   config.keyframes = 2;
   KeyframeMatcher matcher(config);
-  EXPECT_TRUE(matcher.match(keyframes[0], keyframes).empty()) << "the first keyframe has no earlier one";
+  EXPECT_TRUE(matcher.match(keyframes[0], keyframes).empty())
+      << "the first keyframe has no earlier one";
   EXPECT_EQ(matcher.match(keyframes[1], keyframes).size(), 1u);
   const std::vector<RegistrationEdge> edges = matcher.match(keyframes[3], keyframes);
   ASSERT_EQ(edges.size(), 2u);
