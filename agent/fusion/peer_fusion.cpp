@@ -6,6 +6,18 @@ namespace sgraphs::fusion {
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
+
+// Where the broker registered in the peer's map: the centre of the matched rooms it holds.
+Vector3 matchedRoomsCentre(const std::vector<broker::RoomPair>& matched, const PeerMapLayer& peer) {
+  Vector3 sum = Vector3::Zero();
+  int n = 0;
+  for (const auto& pair : matched) {
+    for (const auto& room : peer.rooms) {
+      if (room.id == static_cast<int>(pair.peer_room)) sum += room.centre_map, ++n;
+    }
+  }
+  return n > 0 ? Vector3(sum / n) : Vector3::Zero();
+}
 }  // namespace
 
 PeerFusion::PeerFusion(std::string self, const FusionConfig& config)
@@ -125,7 +137,8 @@ FusionUpdate PeerFusion::update(const std::vector<slam::Room>& own_rooms,
 }
 
 void PeerFusion::refine(const std::vector<slam::Room>& own_rooms,
-                        const std::vector<slam::PlaneLandmark>& own_planes, double now_s, FusionUpdate& out) {
+                        const std::vector<slam::PlaneLandmark>& own_planes, double now_s,
+                        FusionUpdate& out) {
   // Priors: the broker's VGICP estimate where it found one, else what the graph gives (a peer's
   // estimate of us, or a chain through others).
   struct Prior {
@@ -135,20 +148,28 @@ void PeerFusion::refine(const std::vector<slam::Room>& own_rooms,
   std::map<std::string, Prior> priors;
   for (const auto& [name, peer] : peers_) {
     if (!peer.broker) continue;
-    priors[name] = {{peer.broker->T_self_peer, scaledPriorCovariance(peer.broker->covariance, config_)}, true};
+    const Vector3 pivot = matchedRoomsCentre(peer.broker->rooms, store_.layer(name));
+    priors[name] = {
+        {peer.broker->T_self_peer, scaledPriorCovariance(peer.broker->covariance, pivot, config_)},
+        true};
   }
-  for (const auto& [name, chain] : graph_.reachable(self_)) priors.try_emplace(name, Prior{chain.T_self_target, false});
+  for (const auto& [name, chain] : graph_.reachable(self_))
+    priors.try_emplace(name, Prior{chain.T_self_target, false});
 
   for (const auto& [name, prior] : priors) {
     const Inputs inputs{store_.changes(name), map_version_, prior.T_self_peer.T};
-    if (const auto last = refined_from_.find(name); last != refined_from_.end() && last->second == inputs) continue;
+    if (const auto last = refined_from_.find(name);
+        last != refined_from_.end() && last->second == inputs)
+      continue;
     refined_from_[name] = inputs;
     const RefinedAlignment refined =
         refineAlignment(prior.T_self_peer, own_rooms, own_planes, store_.layer(name), config_);
     // A chain becomes our own estimate only once our maps overlap enough to check it.
-    const bool checked = refined.refined &&
-                         refined.associations.rooms.size() >= static_cast<std::size_t>(std::max(1, config_.chain_min_rooms)) &&
-                         refined.associations.planes.size() >= static_cast<std::size_t>(config_.chain_min_walls);
+    const bool checked =
+        refined.refined &&
+        refined.associations.rooms.size() >=
+            static_cast<std::size_t>(std::max(1, config_.chain_min_rooms)) &&
+        refined.associations.planes.size() >= static_cast<std::size_t>(config_.chain_min_walls);
     if (!prior.from_broker && !checked) continue;
     if (auto estimate = ownEstimate(name, refined, now_s)) {
       graph_.set(self_, name, PoseWithCovariance{estimate->T_self_peer, estimate->covariance});
@@ -157,7 +178,8 @@ void PeerFusion::refine(const std::vector<slam::Room>& own_rooms,
   }
 }
 
-std::optional<broker::Alignment> PeerFusion::ownEstimate(const std::string& name, const RefinedAlignment& refined,
+std::optional<broker::Alignment> PeerFusion::ownEstimate(const std::string& name,
+                                                         const RefinedAlignment& refined,
                                                          double now_s) {
   PeerLink& peer = peers_[name];
   if (peer.own && !moved(peer.own->T_self_peer, refined.T_self_peer.T)) return std::nullopt;
@@ -200,14 +222,18 @@ void PeerFusion::link(double now_s, FusionUpdate& out) {
 }
 
 void PeerFusion::import(const std::vector<slam::Room>& own_rooms,
-                        const std::vector<slam::PlaneLandmark>& own_planes, double now_s, FusionUpdate& out) {
+                        const std::vector<slam::PlaneLandmark>& own_planes, double now_s,
+                        FusionUpdate& out) {
   for (const auto& [name, peer] : peers_) {
     if (!peer.chain) continue;
     const Isometry3& T_self_peer = peer.chain->T_self_target.T;
     const Inputs inputs{store_.changes(name), map_version_, T_self_peer};
-    if (const auto last = imported_from_.find(name); last != imported_from_.end() && last->second == inputs) continue;
+    if (const auto last = imported_from_.find(name);
+        last != imported_from_.end() && last->second == inputs)
+      continue;
     imported_from_[name] = inputs;
-    for (auto& key : imports_.update(name, T_self_peer, store_.layer(name), own_rooms, own_planes, now_s)) {
+    for (auto& key :
+         imports_.update(name, T_self_peer, store_.layer(name), own_rooms, own_planes, now_s)) {
       out.imported.push_back(std::move(key));
     }
   }

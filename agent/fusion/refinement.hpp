@@ -20,9 +20,10 @@
 namespace sgraphs::fusion {
 
 struct RefinedAlignment {
-  PoseWithCovariance T_self_peer;  // covariance of the right perturbation (rho, phi), like the prior's
-  PeerAssociations associations;   // those of the last round
-  bool refined = false;            // false: nothing to refine with, T_self_peer is the prior
+  PoseWithCovariance
+      T_self_peer;  // covariance of the right perturbation (rho, phi), like the prior's
+  PeerAssociations associations;  // those of the last round
+  bool refined = false;           // false: nothing to refine with, T_self_peer is the prior
 };
 
 // Refines T_self_peer from its prior and the associations it leads to. The prior covariance is
@@ -34,7 +35,10 @@ RefinedAlignment refineAlignment(const PoseWithCovariance& prior_T_self_peer,
 
 // The broker's covariance keeps its shape and is scaled so that its largest translational
 // standard deviation is prior_sigma_m, its rotational ones at least prior_sigma_deg (VGICP
-// Hessians are relative weights, not calibrated covariances).
-Matrix6 scaledPriorCovariance(const Matrix6& covariance, const FusionConfig& config);
+// Hessians are relative weights, not calibrated covariances). Both hold at `pivot_peer`, the
+// point of the peer's map where the broker registered (the matched rooms' centre): the result is
+// the covariance of the right perturbation at the peer's map origin, like the input.
+Matrix6 scaledPriorCovariance(const Matrix6& covariance, const Vector3& pivot_peer,
+                              const FusionConfig& config);
 
 }  // namespace sgraphs::fusion

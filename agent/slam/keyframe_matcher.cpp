@@ -1,10 +1,10 @@
 #include "agent/slam/keyframe_matcher.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <unordered_map>
 
 namespace sgraphs::slam {
 namespace {
@@ -89,16 +89,23 @@ Matrix6 KeyframeMatcher::surfaceInformation(const GaussianVoxelMap& target,
                                             const Isometry3& T_target_source) {
   Matrix6 H = Matrix6::Zero();
   const Matrix3& R = T_target_source.linear();
+  // Each voxel's normal, solved once for all the points that fall in it (nullopt: not planar).
+  std::unordered_map<const GaussianVoxel*, std::optional<Vector3>> normals;
   for (const Vector3& p : source) {
     const Vector3 q = T_target_source * p;
     const std::optional<VoxelKey> key = voxelKeyOf(q, target.inverseResolution());
     const GaussianVoxel* voxel = key ? target.find(*key) : nullptr;
     if (!voxel || voxel->count == 0) continue;
-    Eigen::SelfAdjointEigenSolver<Matrix3> solver;
-    solver.computeDirect(voxel->covariance);
-    const Vector3 values = solver.eigenvalues();  // increasing
-    if (!(values(0) < kPlanarEigenvalueRatio * values(1))) continue;
-    const Vector3 n = solver.eigenvectors().col(0);
+    auto [normal, added] = normals.try_emplace(voxel);
+    if (added) {
+      Eigen::SelfAdjointEigenSolver<Matrix3> solver;
+      solver.computeDirect(voxel->covariance);
+      const Vector3 values = solver.eigenvalues();  // increasing
+      if (values(0) < kPlanarEigenvalueRatio * values(1))
+        normal->second = solver.eigenvectors().col(0);
+    }
+    if (!normal->second) continue;
+    const Vector3& n = *normal->second;
     // d/d(rho, phi) of n . (T exp(rho, phi) p): n^T R [I, -[p]x].
     Eigen::Matrix<double, 1, 6> J;
     J.head<3>() = n.transpose() * R;

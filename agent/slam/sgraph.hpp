@@ -90,7 +90,6 @@ class SGraph {
   const std::vector<OdometrySample>& odometry() const { return odometry_; }
   const std::vector<Keyframe>& keyframes() const { return keyframes_; }
   const std::vector<PlaneLandmark>& planes() const { return planes_; }
-  const std::vector<RegistrationEdge>& registrations() const { return registrations_; }
   const std::vector<Room>& rooms() const { return room_mapper_.rooms(); }
   const Floor& floor() const { return floor_; }
   const StageTimings& timings() const { return timings_; }

@@ -224,7 +224,7 @@ TEST(ScaledPriorCovariance, LargestTranslationalSigmaIsTheConfiguredOne) {
   hessian_inverse.topLeftCorner<3, 3>() << 4e-6, 1e-6, 0, 1e-6, 9e-6, 0, 0, 0, 1e-6;
   hessian_inverse.bottomRightCorner<3, 3>() = Matrix3::Identity() * 1e-9;
   hessian_inverse(5, 5) = 2e-3;  // yaw: well above the floor once scaled
-  const Matrix6 C = scaledPriorCovariance(hessian_inverse, config);
+  const Matrix6 C = scaledPriorCovariance(hessian_inverse, Vector3::Zero(), config);
   EXPECT_NEAR(std::sqrt(C.diagonal().head<3>().maxCoeff()), 0.05, 1e-12);
   EXPECT_NEAR(std::sqrt(C(1, 1)), 0.05, 1e-12);  // y was the loosest
   // The shape is kept: the translational block is scaled, not replaced.
@@ -235,12 +235,35 @@ TEST(ScaledPriorCovariance, LargestTranslationalSigmaIsTheConfiguredOne) {
   EXPECT_TRUE(Eigen::LLT<Matrix6>(C).info() == Eigen::Success);
 }
 
+TEST(ScaledPriorCovariance, HoldsAtTheRoomsTheBrokerRegistered) {
+  FusionConfig config;
+  // A registration of rooms 40 m from the peer's origin: at the rooms, translation and yaw
+  // are known as from one room 5 m across (arbitrary scale); at the origin, yaw's lever arm dominates.
+  Isometry3 T_peer_rooms = Isometry3::Identity();
+  T_peer_rooms.translation() = Vector3(40.0, -3.0, 0.0);
+  Matrix6 at_rooms = Matrix6::Identity() * 1e-6;
+  at_rooms.bottomRightCorner<3, 3>() /= 25.0;  // 0.57 deg once scaled: floored to 1 deg
+  const Matrix6 at_origin = adjointSE3(T_peer_rooms) * at_rooms * adjointSE3(T_peer_rooms).transpose();
+  const Matrix6 C = scaledPriorCovariance(at_origin, T_peer_rooms.translation(), config);
+  const Matrix6 back = adjointSE3(T_peer_rooms.inverse()) * C * adjointSE3(T_peer_rooms.inverse()).transpose();
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::sqrt(back(i, i)), config.prior_sigma_m, 1e-9) << i;
+  for (int i = 3; i < 6; ++i) EXPECT_NEAR(std::sqrt(back(i, i)), config.prior_sigma_deg * kDeg, 1e-9) << i;
+  // The rooms may turn about themselves by the rotational sigma: the origin moves by the lever arm.
+  EXPECT_GT(std::sqrt(C(1, 1)), 40.0 * config.prior_sigma_deg * kDeg * 0.99);
+  // Scaled at the origin instead, the rooms could hardly turn: the lever arm takes the 5 cm.
+  const Matrix6 naive = scaledPriorCovariance(at_origin, Vector3::Zero(), config);
+  const Matrix6 naive_at_rooms =
+      adjointSE3(T_peer_rooms.inverse()) * naive * adjointSE3(T_peer_rooms.inverse()).transpose();
+  const double yaw_given_rooms = 1.0 / naive_at_rooms.inverse()(5, 5);
+  EXPECT_LT(std::sqrt(yaw_given_rooms), 0.1 * config.prior_sigma_deg * kDeg);
+}
+
 TEST(ScaledPriorCovariance, DegenerateInputBecomesIsotropic) {
   FusionConfig config;
   Matrix6 bad = Matrix6::Identity();
   bad(0, 0) = std::numeric_limits<double>::quiet_NaN();
   for (const Matrix6& input : {bad, Matrix6::Zero().eval()}) {
-    const Matrix6 C = scaledPriorCovariance(input, config);
+    const Matrix6 C = scaledPriorCovariance(input, Vector3::Zero(), config);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::sqrt(C(i, i)), config.prior_sigma_m, 1e-12);
     for (int i = 3; i < 6; ++i) EXPECT_GE(std::sqrt(C(i, i)), config.prior_sigma_deg * kDeg) << i;
     EXPECT_TRUE(Eigen::LLT<Matrix6>(C).info() == Eigen::Success);
