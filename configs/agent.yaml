@@ -81,7 +81,7 @@ publish:                          # our vertices go out again only when they cha
   broker_period_s: 0.5            # one Graph Broker matching round per this many wall seconds
 
 fusion:                           # peers' maps in ours: T_self_peer refined by associated rooms and walls
-  prior_sigma_m: 0.05             # the broker's (VGICP) estimate as prior: its largest translational sigma (m)
+  prior_sigma_m: 0.05             # the broker's (VGICP) estimate as prior: its largest translational sigma at the matched rooms (m)
   prior_sigma_deg: 1.0            # ... and at least this rotational sigma (deg)
   room_distance_m: 1.0            # a peer room is ours when the centres are closer than this (XY, m)
   room_size_m: 0.6                # ... and its wall-pair widths agree within this (m)
@@ -90,7 +90,7 @@ fusion:                           # peers' maps in ours: T_self_peer refined by 
   plane_overlap_m: 0.5            # ... and the two share this much extent (m)
   room_sigma_m: 0.05              # weight of a room-room factor (both maps' errors, m)
   plane_sigma_m: 0.03             # weight of a wall-wall factor: offset (m) ...
-  plane_sigma_deg: 1.0            # ... and normal (deg)
+  plane_sigma_deg: 0.1            # ... and normal (deg)
   huber: 1.0                      # Huber threshold on the whitened residuals
   rounds: 2                       # associate, solve, associate again, ... this many times
   iterations: 20                  # Ceres iterations per round

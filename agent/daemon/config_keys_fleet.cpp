@@ -5,7 +5,7 @@ namespace sgraphs::agent {
 std::vector<ConfigKey> fusionKeys(fusion::FusionConfig& f) {
   return {
       {"fusion.prior_sigma_m", &f.prior_sigma_m, above(0),
-       "the broker's (VGICP) estimate as prior: its largest translational sigma (m)"},
+       "the broker's (VGICP) estimate as prior: its largest translational sigma at the matched rooms (m)"},
       {"fusion.prior_sigma_deg", &f.prior_sigma_deg, above(0), "... and at least this rotational sigma (deg)"},
       {"fusion.room_distance_m", &f.room_distance_m, above(0),
        "a peer room is ours when the centres are closer than this (XY, m)"},

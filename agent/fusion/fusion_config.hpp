@@ -7,8 +7,9 @@ namespace sgraphs::fusion {
 
 struct FusionConfig {
   // Scale of the prior: the broker's covariance keeps its shape (the directions the room's
-  // geometry pins down) and is scaled so that its largest translational standard deviation
-  // is prior_sigma_m (VGICP Hessians are relative weights, not calibrated covariances).
+  // geometry pins down) and is scaled so that its largest translational standard deviation at
+  // the matched rooms is prior_sigma_m (VGICP Hessians are relative weights, not calibrated
+  // covariances).
   double prior_sigma_m = 0.05;     // m
   double prior_sigma_deg = 1.0;    // deg, floor on the rotational standard deviation
   // Association gates, as for local association (DESIGN §6).
@@ -20,11 +21,10 @@ struct FusionConfig {
   // Factor weights (both maps' errors together) and robust loss.
   double room_sigma_m = 0.05;      // m, room-room factor
   double plane_sigma_m = 0.03;     // m, wall-wall factor: offset ...
-  // Normals at 0.1 deg hold two maps' yaw better where the shared rooms' walls are long and bare
-  // (large_floor: every link within 0.16 deg instead of 0.39), and turn them where walls are short
-  // or cluttered (construction_site, office_4: worst links 4.5 and 11.5 cm instead of 3.8 and
-  // 10.7); docs/BENCHMARKS.md has the runs.
-  double plane_sigma_deg = 1.0;    // deg, ... and normal
+  // Normals at 0.1 deg, about two maps' wall-angle errors together (each map's are 0.03-0.05 deg):
+  // the shared rooms' walls set the yaw between the maps, and their offsets (which carry each map's
+  // own drift along its corridors) do not turn it. docs/BENCHMARKS.md has the runs.
+  double plane_sigma_deg = 0.1;    // deg, ... and normal
   double huber = 1.0;              // Huber threshold on the whitened residual (unitless)
   int rounds = 2;                  // associate, solve, re-associate, solve, ...
   int iterations = 20;             // Ceres iterations per round

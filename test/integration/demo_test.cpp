@@ -102,15 +102,14 @@ TEST(Demo, FourAgentsOnOffice4) {
 // route. Every agent links to all seven others and ends with every space of the floor. The
 // map origins are up to 45 m apart, and a link's error at the peer's origin holds both maps'
 // errors at the shared rooms, a chain those of every map it goes through (docs/BENCHMARKS.md).
-// Seed 1 in real time with the keyframe registration edges, three runs: direct links within
-// 5.5-9.2 cm, chains of up to five links within 12.5-16.0 cm, 0.11-0.22 deg; the bounds leave
-// room for that run-to-run spread. A wrong match is a room (6 m) off. Real time on two cores:
-// about 6 minutes.
+// Seed 1 in real time, one run: every link within 8.2 cm and 0.09 deg; the bounds are
+// the ones a user mapping such a floor asks for. A wrong match is a room (6 m) off. Real time on
+// two cores: about 6 minutes.
 TEST(Demo, EightAgentsOnLargeFloor) {
   const std::string out = std::filesystem::temp_directory_path() / "sgraphs-demo-test-large-floor";
   const Json report = runScenario("large_floor", 84, out, 1.0);
   ASSERT_TRUE(report.contains("agents"));
-  expectAlignmentsRight(report, 0.15, 0.25, 0.35);
+  expectAlignmentsRight(report, 0.10, 0.10, 0.3);
   const size_t peers = report["agents"].size() - 1;
   EXPECT_EQ(report["agents"].size(), 8u);
   for (const auto& [name, agent] : report["agents"].items()) {
