@@ -139,31 +139,34 @@ FusionUpdate PeerFusion::update(const std::vector<slam::Room>& own_rooms,
 void PeerFusion::refine(const std::vector<slam::Room>& own_rooms,
                         const std::vector<slam::PlaneLandmark>& own_planes, double now_s,
                         FusionUpdate& out) {
-  // Priors: the broker's VGICP estimate where it found one, else what the graph gives (a peer's
-  // estimate of us, or a chain through others).
+  // Priors: the broker's VGICP estimate where it found one (its covariance scaled below, once the
+  // peer's layer is at hand), else what the graph gives (a peer's estimate of us, or a chain
+  // through others).
   struct Prior {
     PoseWithCovariance T_self_peer;
     bool from_broker = false;
   };
   std::map<std::string, Prior> priors;
   for (const auto& [name, peer] : peers_) {
-    if (!peer.broker) continue;
-    const Vector3 pivot = matchedRoomsCentre(peer.broker->rooms, store_.layer(name));
-    priors[name] = {
-        {peer.broker->T_self_peer, scaledPriorCovariance(peer.broker->covariance, pivot, config_)},
-        true};
+    if (peer.broker) priors[name] = {{peer.broker->T_self_peer, peer.broker->covariance}, true};
   }
   for (const auto& [name, chain] : graph_.reachable(self_))
     priors.try_emplace(name, Prior{chain.T_self_target, false});
 
-  for (const auto& [name, prior] : priors) {
+  for (auto& [name, prior] : priors) {
     const Inputs inputs{store_.changes(name), map_version_, prior.T_self_peer.T};
     if (const auto last = refined_from_.find(name);
         last != refined_from_.end() && last->second == inputs)
       continue;
     refined_from_[name] = inputs;
+    const PeerMapLayer layer = store_.layer(name);
+    if (prior.from_broker) {
+      const Vector3 pivot = matchedRoomsCentre(peers_.at(name).broker->rooms, layer);
+      prior.T_self_peer.covariance =
+          scaledPriorCovariance(prior.T_self_peer.covariance, pivot, config_);
+    }
     const RefinedAlignment refined =
-        refineAlignment(prior.T_self_peer, own_rooms, own_planes, store_.layer(name), config_);
+        refineAlignment(prior.T_self_peer, own_rooms, own_planes, layer, config_);
     // A chain becomes our own estimate only once our maps overlap enough to check it.
     const bool checked =
         refined.refined &&

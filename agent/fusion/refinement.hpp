@@ -20,8 +20,8 @@
 namespace sgraphs::fusion {
 
 struct RefinedAlignment {
-  PoseWithCovariance
-      T_self_peer;  // covariance of the right perturbation (rho, phi), like the prior's
+  // Its covariance is of the right perturbation (rho, phi), like the prior's.
+  PoseWithCovariance T_self_peer;
   PeerAssociations associations;  // those of the last round
   bool refined = false;           // false: nothing to refine with, T_self_peer is the prior
 };
